@@ -53,6 +53,12 @@
         <Item name="characteristic_scaled" value="3" description="The characteristic times the input traction.notch"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="GearModel" description="How the gear pair is modelled">
+      <Enumeration>
+        <Item name="full" value="1" description="Helical mesh along the line of action: translations, rotations and the axial force (the seed&#x27;s model 1)"/>
+        <Item name="torsional" value="2" description="Purely torsional gear pair: only the pinion and gear rotations relative to the housing, no translational or axial mesh force (the seed&#x27;s classical model 2)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, parameters in use, steps"/>
@@ -283,6 +289,8 @@
       description="Left rail lateral irregularity under the wheel (positive to the right)"><Real unit="m"/></ScalarVariable>
     <!-- 110 --><ScalarVariable name="track.right.lateral" valueReference="364" causality="output" variability="continuous"
       description="Right rail lateral irregularity under the wheel (positive to the right)"><Real unit="m"/></ScalarVariable>
+    <!-- 111 --><ScalarVariable name="gear.model" valueReference="128" causality="parameter" variability="fixed"
+      description="full: the helical gear mesh of MODEL.md section 2.1 (default); torsional: the classical purely torsional gear pair the seed compares with in Fig. 7 (same stiffness, backlash, damping; the housing takes the reaction couple; see src/drive_unit)"><Enumeration declaredType="GearModel" start="1"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -25,6 +25,28 @@
 //! they differ only by their geometry. Bearing moments (axial components at the pitch radius)
 //! are not applied, since neither ring tilts in this model. The stator's reaction torque goes
 //! to the frame as a pure pitch moment.
+//!
+//! # Mesh models ([`MeshModel`], the GearBearing parameter `gear.model`)
+//! - **Full** (default; the seed's "model 1"): the helical mesh of `gear::mesh`, δ from the
+//!   translations and rotations of pinion and gear, F_m along the line of action applied as
+//!   forces on pinion (carried to the housing by bearings 3–5) and gear (on the axle, so through
+//!   bearings 1–2 back to the housing) and as torques on both.
+//! - **Torsional** (the seed's "model 2", §3.1: a previous, classical vehicle–track model whose
+//!   gear pair is a purely torsional vibration system; the seed gives no equations for it). The
+//!   same k_m(φ_m), backlash and c_m act only between the two rotations, measured relative to the
+//!   housing, which carries both shafts: δ = [r_bp·(θ_p − β_h) − r_bg·(θ_w + β_h)]·cos β_b − e
+//!   (θ_w is positive about −Y, β_h about +Y). No translational or axial mesh force acts on the
+//!   pinion, the gear, the bearings or the housing. The generalized forces are the gradient of
+//!   ½·k·f(δ)², so the pinion gets −F_m·cos β_b·r_bp, the axle +F_m·cos β_b·r_bg and the housing
+//!   the reaction couple F_m·cos β_b·(r_bp + r_bg) about +Y. Where the seed is silent this is
+//!   our choice: it is the only one that keeps the torque balance (the two mesh torques differ
+//!   by the ratio, and the difference is the housing's; dropping it would remove the C-bracket's
+//!   torque reaction and the axle-load transfer it causes), and it is exactly the moment the full
+//!   model's line-of-action force pair puts on the housing through the bearings (a·cos α_t =
+//!   r_bp + r_bg). The housing hands the couple to the frame through the C-bracket (a vertical
+//!   force pair with bearings 1–2); bearings 3–5 carry only the pinion's weight and inertia, and
+//!   bearings 1 and 5 no helical axial force. mesh.force_{x,y,z} report 0 (nothing is applied
+//!   along X, Y, Z); mesh.force, the DTE and the stiffness are reported as in the full model.
 
 use crate::bearing::{BearingGeometry, BearingLoad, CageRotation, RingDeflection, RollingBearing};
 use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce};
@@ -39,6 +61,29 @@ pub const HOUSING: usize = 4;
 pub const PINION: usize = 8;
 
 const GRAVITY: f64 = 9.81;
+
+/// How the gear mesh acts on the drive unit (module doc, "Mesh models").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MeshModel {
+    /// Helical mesh along the line of action with translations and rotations (MODEL.md §2.1).
+    #[default]
+    Full,
+    /// Purely torsional gear pair: rotations relative to the housing only.
+    Torsional,
+}
+
+impl MeshModel {
+    /// The `GearModel` enumeration of the XML: 1 full, 2 torsional.
+    pub fn from_enum(value: i32) -> Result<MeshModel, String> {
+        match value {
+            1 => Ok(MeshModel::Full),
+            2 => Ok(MeshModel::Torsional),
+            _ => Err(format!(
+                "parameter 'gear.model' = {value} is invalid: expected 1 (full) or 2 (torsional)"
+            )),
+        }
+    }
+}
 
 /// Physical data of one drive unit (SI), from the parameter file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -129,6 +174,9 @@ pub struct DriveUnit {
     /// false, the two are then evaluated separately (same result, slower).
     #[serde(default)]
     identical_pinion_rollers: bool,
+    /// Full or purely torsional gear mesh. Absent in a state written before it existed: full.
+    #[serde(default)]
+    mesh_model: MeshModel,
 }
 
 /// The rotation of cage angle `angle` [rad], reusing `previous` when the angle is the same
@@ -216,7 +264,18 @@ impl DriveUnit {
             masses,
             axle_in_frame,
             bracket_offset: [0.0; 3],
+            mesh_model: MeshModel::Full,
         })
+    }
+
+    /// Selects the mesh model (full by default).
+    pub fn set_mesh_model(&mut self, model: MeshModel) {
+        self.mesh_model = model;
+    }
+
+    /// The mesh model in use.
+    pub fn mesh_model(&self) -> MeshModel {
+        self.mesh_model
     }
 
     /// Sets the C-bracket's installation offset (frame minus housing at zero force) [m].
@@ -363,35 +422,55 @@ impl DriveUnit {
         out.frame.add_at(hang_in_frame, [-fc[0], -fc[1], -fc[2]]);
 
         // Gear mesh: gear on the axle at the gear plane.
-        let (ug, vg) = axle.point([0.0, p.gear_lateral_offset, 0.0]);
-        let gear_state = GearBodyState {
-            position: ug,
-            velocity: vg,
-            angle: axle_rotation,
-            angular_velocity: axle_rotation_rate,
-        };
-        let pinion_state = GearBodyState {
-            position: pin,
-            velocity: pin_v,
-            angle: theta_p,
-            angular_velocity: omega_p,
-        };
-        let mesh = self.mesh.evaluate(&pinion_state, &gear_state);
-        for i in 0..3 {
-            f[PINION + i] += mesh.force_on_pinion[i];
+        match self.mesh_model {
+            MeshModel::Full => {
+                let (ug, vg) = axle.point([0.0, p.gear_lateral_offset, 0.0]);
+                let gear_state = GearBodyState {
+                    position: ug,
+                    velocity: vg,
+                    angle: axle_rotation,
+                    angular_velocity: axle_rotation_rate,
+                };
+                let pinion_state = GearBodyState {
+                    position: pin,
+                    velocity: pin_v,
+                    angle: theta_p,
+                    angular_velocity: omega_p,
+                };
+                let mesh = self.mesh.evaluate(&pinion_state, &gear_state);
+                for i in 0..3 {
+                    f[PINION + i] += mesh.force_on_pinion[i];
+                }
+                f[PINION + 3] += mesh.torque_on_pinion;
+                out.axle.add_at(
+                    [0.0, p.gear_lateral_offset, 0.0],
+                    [
+                        -mesh.force_on_pinion[0],
+                        -mesh.force_on_pinion[1],
+                        -mesh.force_on_pinion[2],
+                    ],
+                );
+                // The spin entry of the axle wrench carries the torque in the θ_w sense.
+                out.axle.moment[1] = mesh.torque_on_gear;
+                report.mesh = mesh;
+            }
+            MeshModel::Torsional => {
+                let mut mesh = self.torsional_mesh(
+                    theta_p,
+                    omega_p,
+                    axle_rotation,
+                    axle_rotation_rate,
+                    bh,
+                    wbh,
+                );
+                f[PINION + 3] += mesh.torque_on_pinion;
+                out.axle.moment[1] = mesh.torque_on_gear;
+                // δ depends on β_h through −(r_bp + r_bg)·cos β_b: the housing's share.
+                f[HOUSING + 3] += mesh.torque_on_gear - mesh.torque_on_pinion;
+                mesh.force_on_pinion = [0.0; 3];
+                report.mesh = mesh;
+            }
         }
-        f[PINION + 3] += mesh.torque_on_pinion;
-        out.axle.add_at(
-            [0.0, p.gear_lateral_offset, 0.0],
-            [
-                -mesh.force_on_pinion[0],
-                -mesh.force_on_pinion[1],
-                -mesh.force_on_pinion[2],
-            ],
-        );
-        // The spin entry of the axle wrench carries the torque in the θ_w sense.
-        out.axle.moment[1] = mesh.torque_on_gear;
-        report.mesh = mesh;
 
         // Bearings 1, 2: axle (inner ring) in the housing (outer ring).
         let mut rotation = CageRotation::new(f64::NAN);
@@ -451,6 +530,32 @@ impl DriveUnit {
         // δφ_h = δφ_w, δψ_h = δψ_w).
         out.axle.moment[0] += housing_wrench.moment[0];
         out.axle.moment[2] += housing_wrench.moment[2];
+    }
+
+    /// The purely torsional mesh (module doc, "Mesh models"): the full mesh's law evaluated with
+    /// the pinion and gear centres at their nominal places and the angles relative to the
+    /// housing, θ_p − β_h and θ_w + β_h [rad] (rates likewise [rad/s]). The returned
+    /// `force_on_pinion` is the line-of-action resolution, which the caller does not apply.
+    pub fn torsional_mesh(
+        &self,
+        pinion_angle: f64,
+        pinion_rate: f64,
+        gear_angle: f64,
+        gear_rate: f64,
+        housing_pitch: f64,
+        housing_pitch_rate: f64,
+    ) -> MeshForce {
+        let pinion = GearBodyState {
+            angle: pinion_angle - housing_pitch,
+            angular_velocity: pinion_rate - housing_pitch_rate,
+            ..GearBodyState::default()
+        };
+        let gear = GearBodyState {
+            angle: gear_angle + housing_pitch,
+            angular_velocity: gear_rate + housing_pitch_rate,
+            ..GearBodyState::default()
+        };
+        self.mesh.evaluate(&pinion, &gear)
     }
 
     /// Elastic energy of the unit's elements in the state of the last [`DriveUnit::evaluate`]
@@ -556,6 +661,169 @@ mod tests {
                 report.cage_angles[0].to_bits(),
                 report.cage_angles[1].to_bits()
             );
+        }
+    }
+
+    /// A state with the teeth in contact under drive: pinion ahead of the gear by 60 µm along
+    /// the line of action (beyond the 0.1 mm half backlash), small displacements elsewhere.
+    fn driven_state() -> ([f64; DOF], [f64; DOF], BodyMotion, f64) {
+        let mut q = [0.0; DOF];
+        let mut qd = [0.0; DOF];
+        for (i, (x, v)) in q.iter_mut().zip(qd.iter_mut()).enumerate() {
+            *x = 1e-5 * ((i as f64) * 0.37).sin();
+            *v = 0.01 * ((i as f64) * 0.91).cos();
+        }
+        let axle_rotation = 3.0;
+        // r_bp·θ_p − r_bg·θ_w ≈ 0.16 mm along the base tangent.
+        q[PINION + 3] = axle_rotation * 81.0 / 29.0 + 1.6e-4 / 0.0719;
+        q[MOTOR + 3] = q[PINION + 3] + 1e-3;
+        q[HOUSING + 3] = 2e-5;
+        let axle = BodyMotion {
+            translation: [2e-6, -3e-6, 4e-6],
+            rotation: [1e-5, 0.0, -2e-5],
+            velocity: [0.01, 0.0, -0.02],
+            rotation_rate: [0.0, 0.0, 0.0],
+        };
+        (q, qd, axle, axle_rotation)
+    }
+
+    /// Oracle: superposition and Newton's third law. Two units that differ only in the static
+    /// transmission error e (20 µm) evaluated at the same state differ only in the mesh force,
+    /// by ΔF_m (read from their reports). In the torsional model every translational entry (pinion,
+    /// housing, axle, frame) must then be bit-identical and the rotational ones must differ by
+    /// ΔF_m·cos β_b·(−r_bp, r_bp + r_bg, r_bg) on (θ_p, β_h, θ_w); their sum about +Y (θ_w turns
+    /// about −Y) is zero, the torque balance of pinion, gear and housing. In the full model the
+    /// translational entries differ by ∓ΔF_m·n (control: the test can tell the models apart).
+    #[test]
+    fn torsional_mesh_applies_no_translational_force_and_balances_its_torques() {
+        let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
+        let mut shifted = params.drive_unit.clone();
+        shifted.gear.static_transmission_error = 2e-5;
+        let (q, qd, axle, theta_w) = driven_state();
+        let frame = BodyMotion::default();
+        for model in [MeshModel::Torsional, MeshModel::Full] {
+            let mut forces = Vec::new();
+            let mut reports = Vec::new();
+            for du in [&params.drive_unit, &shifted] {
+                let mut unit = DriveUnit::new(du, [0.0, 0.0, 0.17], 78.5).unwrap();
+                unit.set_mesh_model(model);
+                let mut out = DriveUnitForces::default();
+                let mut report = DriveUnitReport::default();
+                unit.evaluate(
+                    &q,
+                    &qd,
+                    &axle,
+                    theta_w,
+                    194.0,
+                    &frame,
+                    1500.0,
+                    &mut out,
+                    &mut report,
+                );
+                forces.push(out);
+                reports.push((report, unit.mesh().clone()));
+            }
+            let (a, b) = (&forces[0], &forces[1]);
+            let mesh = &reports[0].1;
+            let df = reports[0].0.mesh.force - reports[1].0.mesh.force;
+            assert!(
+                df.abs() > 1e4,
+                "ΔF_m = {df} N: e must change the mesh force"
+            );
+            assert!(reports[0].0.mesh.in_contact && reports[1].0.mesh.in_contact);
+            let (r_bp, r_bg) = (mesh.base_radius_pinion(), mesh.base_radius_gear());
+            let cb = mesh.base_helix_angle().cos();
+            let dp = a.own[PINION + 3] - b.own[PINION + 3];
+            let dh = a.own[HOUSING + 3] - b.own[HOUSING + 3];
+            let dw = a.axle.moment[1] - b.axle.moment[1];
+            let tol = 1e-9 * df.abs();
+            assert!((dp + df * cb * r_bp).abs() < tol, "pinion torque {dp}");
+            assert!((dw - df * cb * r_bg).abs() < tol, "gear torque {dw}");
+            let translational = |f: &DriveUnitForces| {
+                let mut t: Vec<f64> = [0, 1, 2, 4, 5, 6, 8, 9, 10]
+                    .iter()
+                    .map(|&i| f.own[i])
+                    .collect();
+                t.extend(f.axle.force);
+                t.extend([f.axle.moment[0], f.axle.moment[2]]);
+                t.extend(f.frame.force);
+                t.extend(f.frame.moment);
+                t
+            };
+            match model {
+                MeshModel::Torsional => {
+                    assert!(
+                        (dh - df * cb * (r_bp + r_bg)).abs() < tol,
+                        "housing couple {dh}"
+                    );
+                    assert!(
+                        (dp + dh - dw).abs() < tol,
+                        "torque balance about +Y: {}",
+                        dp + dh - dw
+                    );
+                    for (x, y) in translational(a).iter().zip(translational(b)) {
+                        assert_eq!(x.to_bits(), y.to_bits());
+                    }
+                    assert_eq!(reports[0].0.mesh.force_on_pinion, [0.0; 3]);
+                }
+                MeshModel::Full => {
+                    let dz = a.own[PINION + 2] - b.own[PINION + 2];
+                    let n_z = mesh.transverse_pressure_angle().cos() * cb;
+                    assert!((dz + df * n_z).abs() < tol, "pinion Z force {dz}");
+                    // The force pair's moment about +Y, −a·(−ΔF_m·n_z) at the pinion, closes the
+                    // balance instead: a·cos α_t = r_bp + r_bg.
+                    let a_moment = mesh.centre_distance() * df * n_z;
+                    assert!(
+                        (dp + a_moment - dw).abs() < 1e-6 * df.abs(),
+                        "torque balance with the force pair: {}",
+                        dp + a_moment - dw
+                    );
+                    assert!(
+                        dh.abs() < 1e-12 * df.abs(),
+                        "full: the housing gets no direct couple"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Oracle: the torsional mesh is conservative. With constant stiffness and zero damping its
+    /// generalized forces are −∂V/∂q of V = ½·k_0·f(δ)² (f the backlash function), checked by
+    /// central differences (step 1e-9 rad, tolerance 1e-6 relative) in θ_p, θ_w and β_h at
+    /// several states on both flanks and in the gap. The housing's share is
+    /// −(torque_on_pinion − torque_on_gear), what `evaluate` applies to β_h.
+    #[test]
+    fn torsional_mesh_forces_are_the_gradient_of_its_energy() {
+        let mut params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
+        params.drive_unit.gear.stiffness_harmonics = crate::gear::MeshStiffnessModel::Given {
+            coefficients: Vec::new(),
+        };
+        params.drive_unit.gear.damping_ratio = 0.0;
+        let unit = DriveUnit::new(&params.drive_unit, [0.0, 0.0, 0.17], 78.5).unwrap();
+        let energy = |tp: f64, tw: f64, bh: f64| {
+            let m = unit.torsional_mesh(tp, 0.0, tw, 0.0, bh, 0.0);
+            let fd = unit.mesh().backlash_function(m.compression);
+            0.5 * m.stiffness * fd * fd
+        };
+        let h = 1e-9;
+        for (offset, bh) in [(2e-3, 1e-4), (-2.5e-3, -3e-4), (5e-4, 0.0), (1.7e-3, -2e-3)] {
+            let (tp, tw) = (1.0 + offset, 29.0 / 81.0);
+            let m = unit.torsional_mesh(tp, 0.0, tw, 0.0, bh, 0.0);
+            let housing = m.torque_on_gear - m.torque_on_pinion;
+            let grad = [
+                (energy(tp + h, tw, bh) - energy(tp - h, tw, bh)) / (2.0 * h),
+                (energy(tp, tw + h, bh) - energy(tp, tw - h, bh)) / (2.0 * h),
+                (energy(tp, tw, bh + h) - energy(tp, tw, bh - h)) / (2.0 * h),
+            ];
+            let model = [m.torque_on_pinion, m.torque_on_gear, housing];
+            let scale = model.iter().fold(1.0_f64, |s, x| s.max(x.abs()));
+            for (g, f) in grad.iter().zip(model) {
+                assert!(
+                    (f + g).abs() < 1e-6 * scale,
+                    "offset {offset}: force {f} vs −dV/dq {}",
+                    -g
+                );
+            }
         }
     }
 }

@@ -447,7 +447,11 @@ impl GearBearing {
         let du = &p.drive_unit;
         let h = p.frame_height_above_axle;
         let axle_spin_inertia = p.wheelset.spin_inertia + du.gear_inertia;
-        let unit = DriveUnit::new(du, [0.0, 0.0, h], axle_spin_inertia).map_err(ModelError)?;
+        let mut unit = DriveUnit::new(du, [0.0, 0.0, h], axle_spin_inertia).map_err(ModelError)?;
+        unit.set_mesh_model(
+            crate::drive_unit::MeshModel::from_enum(vars.integer(vr::GEAR_MODEL)?)
+                .map_err(ModelError)?,
+        );
         let mut geometry = p.contact_geometry;
         geometry.equivalent_conicity = real_in(vars, vr::WHEEL_RAIL_CONICITY)?;
         let contact =
