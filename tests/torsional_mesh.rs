@@ -229,6 +229,7 @@ fn torsional_natural_frequencies_match_the_three_inertia_chain() {
 ///   m_p·a·(r_bp + r_bg)/(I_h·cos α_t) ≈ 0.05 for the built-in set (computed below); the
 ///   measured ratio must stay below twice that bound (the mesh-force lines of the two models
 ///   differ too, printed).
+///
 /// Line magnitudes are Hann-windowed DTFT peaks within ±0.5 % of GMF over 0.5 s at 50 kHz.
 #[test]
 fn torsional_model_keeps_the_gear_mesh_frequency_out_of_the_translations() {
