@@ -16,8 +16,11 @@ CAVEATS = [
     "variant shows this; the 'no_cross_level' variant (both rails share the vertical profile) shows the rest of "
     "the physics. The fix belongs to the model (a housing roll DOF, or bearing 1-2 kinematics that let the housing "
     "follow the axle's roll), not to the studies.",
-    "Fig. 7's 'model 2' (a classical vehicle-track model whose gear pair is purely torsional) needs a model option "
-    "that does not exist yet; only the full model's curves are shown.",
+    "Fig. 7's 'model 2' is GearBearing with gear.model = torsional: the same mesh stiffness, backlash and damping act "
+    "only between the pinion and gear rotations relative to the housing, and the housing takes the reaction couple "
+    "(carried to the frame by the C-bracket). The seed gives no equations for its model 2 (it cites a previous "
+    "model); this reaction path is vtcd's choice (src/drive_unit/mod.rs). With no translational or axial mesh force, "
+    "the housing's lateral acceleration loses the helical thrust at the gear-mesh frequency.",
     "All runs use GearBearing (one drive unit on a rigid track). The VehicleTrack FMU (whole car, flexible track) "
     "can be selected with --fmu once its adapter is written (wheelset positions for the irregularity inputs).",
     "Bearings 3 and 5 (and 4) have identical x-z orbits: the pinion (X, Y, Z, θ_p) and the housing (X, Y, Z, β_h) "

@@ -2,9 +2,9 @@
 
 Three studies share one sweep (so a case asked by two studies runs once):
 1. `speed_sweep`: smooth track at each speed with the traction characteristic: RMS of the vertical
-   DMF and bearing 1-5 radial/axial forces (Fig. 8), peak housing and wheelset accelerations (Fig. 7,
-   full model only: the classical purely torsional variant needs a model option that does not exist
-   yet); irregular track at the same speeds: peak DMF with its increment over smooth (Fig. 15) and
+   DMF and bearing 1-5 radial/axial forces (Fig. 8), peak housing and wheelset accelerations (Fig. 7)
+   for the full model and for the classical variant whose gear pair is purely torsional (the FMU's
+   `gear.model = torsional`, the seed's "model 2"), side by side; irregular track at the same speeds: peak DMF with its increment over smooth (Fig. 15) and
    peak rolling-element forces (Fig. 16).
 2. `time_histories`: orbits (Fig. 9) and DTE (Fig. 10) at several speeds, bearing forces at the
    headline speed (Fig. 11), spectra of bearing 1, bearing 4 and the DMF with PORF, GMF and 2×GMF
@@ -37,6 +37,12 @@ from .model import (
 from .sweep import Store, keys_of  # noqa: E402
 
 STUDIES = ("speed_sweep", "time_histories", "smooth_vs_irregular")
+# The FMU parameter selecting the seed's classical "model 2" (GearModel enumeration: 1 full, 2 torsional).
+TORSIONAL = (("gear.model", 2),)
+# Fig. 7 agreement: the seed calls the two models' peak accelerations "reasonably consistent" with "similar
+# phenomena" across speeds and gives no number; vtcd counts a panel as agreeing when the torsional model's peak is
+# within a factor of 2 of the full model's at every speed and both fall from the lowest to the highest speed.
+FIG7_FACTOR = 2.0
 # The seed's percentages (MODEL.md §8; seed §3.2): peak increments of irregular over smooth track.
 SEED_PEAK_INCREMENT_300 = {
     "bearing1": 58.0,
@@ -83,8 +89,9 @@ class StudyConfig:
         components: str = "all",
         series: bool = False,
         tag: str = "",
+        parameters: tuple = (),
     ) -> Case:
-        """One case of these studies at a speed [km/h] with the traction torque."""
+        """One case of these studies at a speed [km/h] with the traction torque; `parameters` are FMU start values."""
         return Case(
             fmu=self.fmu,
             speed_kmh=float(speed_kmh),
@@ -94,6 +101,7 @@ class StudyConfig:
             components=components if spectrum != "smooth" else "all",
             stop=self.stop,
             settle=self.settle,
+            parameters=tuple(parameters),
             save_series=series,
             tag=tag,
         )
@@ -105,6 +113,7 @@ def cases_for(cfg: StudyConfig) -> list[Case]:
     if "speed_sweep" in cfg.studies:
         for v in cfg.speeds_kmh:
             cases.append(cfg.case(v, tag="speed_sweep"))
+            cases.append(cfg.case(v, tag="speed_sweep", parameters=TORSIONAL))
             for comp in cfg.components:
                 for seed in cfg.seeds:
                     cases.append(cfg.case(v, cfg.spectrum, seed, comp, tag="speed_sweep"))
@@ -159,6 +168,10 @@ def speed_sweep(cfg: StudyConfig, store: Store, out: pathlib.Path) -> dict:
     """Figs 7, 8, 15, 16: CSV speed_sweep.csv and four PNGs; returns {"figures", "numbers", "data"}."""
     v = np.array(cfg.speeds_kmh, dtype=float)
     smooth = {(name, stat): np.array([_stat(store, cfg.case(x), name, stat) for x in v]) for name, stat in _SWEEP_STATS}
+    torsional = {
+        (name, stat): np.array([_stat(store, cfg.case(x, parameters=TORSIONAL), name, stat) for x in v])
+        for name, stat in _SWEEP_STATS
+    }
     irregular = {
         comp: {
             (name, stat): np.array([_mean_over_seeds(cfg, store, x, comp, name, stat) for x in v])
@@ -169,6 +182,7 @@ def speed_sweep(cfg: StudyConfig, store: Store, out: pathlib.Path) -> dict:
     torque = np.array([cfg.torque(x) for x in v])
     header = ["speed_kmh", "torque_Nm", "track"] + [f"{n}.{s}" for n, s in _SWEEP_STATS]
     rows = [[v[i], torque[i], "smooth"] + [smooth[k][i] for k in _SWEEP_STATS] for i in range(v.size)]
+    rows += [[v[i], torque[i], "smooth:torsional"] + [torsional[k][i] for k in _SWEEP_STATS] for i in range(v.size)]
     for comp in cfg.components:
         rows += [
             [v[i], torque[i], f"{cfg.spectrum}:{comp}"] + [irregular[comp][k][i] for k in _SWEEP_STATS]
@@ -199,15 +213,17 @@ def speed_sweep(cfg: StudyConfig, store: Store, out: pathlib.Path) -> dict:
     fig, axes = plt.subplots(1, 4, figsize=(16, 4))
     for ax, name, title in zip(
         axes,
-        ["housing.acc_y", "housing.acc_z", "wheelset.acc_y", "wheelset.acc_z"],
+        FIG7_SIGNALS,
         ["(a) housing lateral", "(b) housing vertical", "(c) wheelset lateral", "(d) wheelset vertical"],
     ):
-        ax.plot(v, sweep_value(smooth, name, "peak"), "o-", label="vtcd GearBearing (model 1)")
+        ax.plot(v, sweep_value(smooth, name, "peak"), "o-", label="model 1: full gear mesh")
+        ax.plot(v, sweep_value(torsional, name, "peak"), "s--", label="model 2: torsional gear pair")
         ax.set_title(title)
         ax.set_xlabel("speed [km/h]")
         ax.set_ylabel("peak |acceleration| [m/s²]")
-        ax.legend(fontsize=8, title="model 2 (torsional gear) not available", title_fontsize=7)
-    fig.suptitle("Fig. 7 analogue: peak accelerations, smooth track")
+        ax.set_yscale("log")
+        ax.legend(fontsize=8)
+    fig.suptitle("Fig. 7 analogue: peak accelerations, smooth track, full vs purely torsional gear pair")
     figures.append(_save(fig, out / "fig07_peak_acceleration_vs_speed.png"))
 
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5))
@@ -244,11 +260,11 @@ def speed_sweep(cfg: StudyConfig, store: Store, out: pathlib.Path) -> dict:
     fig.suptitle("Fig. 16 analogue: peak rolling-element forces")
     figures.append(_save(fig, out / "fig16_peak_element_force_vs_speed.png"))
 
-    numbers = _sweep_findings(cfg, v, smooth, irregular)
+    numbers = _fig7_findings(v, smooth, torsional) + _sweep_findings(cfg, v, smooth, irregular)
     return {
         "figures": figures,
         "numbers": numbers,
-        "data": {"speeds": v, "torque": torque, "smooth": smooth, "irregular": irregular},
+        "data": {"speeds": v, "torque": torque, "smooth": smooth, "torsional": torsional, "irregular": irregular},
     }
 
 
@@ -266,6 +282,38 @@ _SWEEP_STATS = (
     + [(f"bearing{k}.element_force_max", "peak") for k in BEARINGS]
     + [(f"{b}.acc_{a}", "peak") for b in ("housing", "wheelset") for a in ("y", "z")]
 )
+
+
+FIG7_SIGNALS = ("housing.acc_y", "housing.acc_z", "wheelset.acc_y", "wheelset.acc_z")
+FIG7_LABELS = dict(zip(FIG7_SIGNALS, ("housing lateral", "housing vertical", "wheelset lateral", "wheelset vertical")))
+
+
+def fig7_agreement(v: np.ndarray, full: np.ndarray, torsional: np.ndarray) -> tuple[bool, str]:
+    """Whether one Fig. 7 panel agrees (FIG7_FACTOR rule) and a sentence with the numbers."""
+    ratio = torsional / full
+    within = bool(np.all((ratio >= 1.0 / FIG7_FACTOR) & (ratio <= FIG7_FACTOR)))
+    both_fall = bool(full[-1] < full[0] and torsional[-1] < torsional[0])
+    text = (
+        f"torsional/full {np.nanmin(ratio):.2g}–{np.nanmax(ratio):.2g}; full {full[0]:.3g} → {full[-1]:.3g}, "
+        f"torsional {torsional[0]:.3g} → {torsional[-1]:.3g} m/s² ({v[0]:g} → {v[-1]:g} km/h)"
+    )
+    return within and both_fall, text
+
+
+def _fig7_findings(v, smooth, torsional) -> list[dict]:
+    """The seed's Fig. 7 validation: models 1 and 2 give consistent peak accelerations (one row per panel)."""
+    rows = []
+    for name in FIG7_SIGNALS:
+        agrees, text = fig7_agreement(v, sweep_value(smooth, name, "peak"), sweep_value(torsional, name, "peak"))
+        rows.append(
+            {
+                "claim": f"Fig. 7: peak {FIG7_LABELS[name]} acceleration, full and torsional gear models agree "
+                f"(within ×{FIG7_FACTOR:g}, both falling with speed)",
+                "vtcd": text,
+                "agrees": agrees,
+            }
+        )
+    return rows
 
 
 def sweep_value(table: dict, name: str, stat: str | None = None) -> np.ndarray:

@@ -111,6 +111,47 @@ def test_negative_bearing_clearance_is_an_error_naming_it(gear_bearing, logger):
     s.freeInstance()
 
 
+@pytest.mark.parametrize("value", [0, 3, -1])
+def test_invalid_gear_model_is_an_error_naming_it(gear_bearing, logger, value):
+    """gear.model is the GearModel enumeration (1 full, 2 torsional): any other value is fmi2Error, logged with the
+    variable's name, the value and the items expected, and the instance refuses to go on."""
+    s = gear_bearing.slave()
+    s.instantiate(callbacks=logger.callbacks)
+    with pytest.raises(FMICallException):
+        s.setInteger([gear_bearing.vr["gear.model"]], [value])
+    errors = logger.errors()
+    assert any("gear.model" in m and f"= {value}" in m and "full" in m and "torsional" in m for m in errors), errors
+    s.freeInstance()
+
+
+def test_torsional_gear_model_runs_and_applies_no_translational_mesh_force(gear_bearing, logger):
+    """gear.model = torsional (the seed's model 2): 0.1 s at 300 km/h under 2 kN·m stays finite; the mesh force is
+    there (pinion torque balance: mean F_m·r_bp·cos β_b ≈ T once settled), its X/Y/Z components are 0 (nothing is
+    applied along them), and bearing 5 carries no helical thrust (|axial| far below the full model's F_m·sin β_b)."""
+    s = gear_bearing.slave()
+    s.instantiate(callbacks=logger.callbacks)
+    s.setInteger([gear_bearing.vr["gear.model"]], [2])
+    s.setReal([gear_bearing.vr["vehicle.speed_start"]], [SPEED_300_KMH])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([gear_bearing.vr["motor.torque"]], [TORQUE])
+    names = outputs(gear_bearing)
+    y = run(s, gear_bearing, 0.0, 200, 5e-4)
+    s.freeInstance()
+    assert np.all(np.isfinite(y))
+    col = {n: y[:, i] for i, n in enumerate(names)}
+    for axis in "xyz":
+        assert np.all(col[f"mesh.force_{axis}"] == 0.0)
+    g = json.loads(PARAMETERS_JSON.read_text())["drive_unit"]["gear"]
+    alpha_t = math.atan(math.tan(g["normal_pressure_angle"]) / math.cos(g["helix_angle"]))
+    r_bp = g["pinion_teeth"] * g["normal_module"] / (2 * math.cos(g["helix_angle"])) * math.cos(alpha_t)
+    beta_b = math.atan(math.tan(g["helix_angle"]) * math.cos(alpha_t))
+    mesh_force = np.mean(col["mesh.force"][100:])
+    assert mesh_force == pytest.approx(TORQUE / (r_bp * math.cos(beta_b)), rel=0.05)
+    assert np.max(np.abs(col["bearing5.force_axial"][100:])) < 1e-2 * mesh_force
+
+
 def test_dof_count_is_25(gear_bearing, logger):
     """Oracle: the DOF table of src/models/gear_bearing.rs (2 + 4 + 6 + 12 + 1 = 25)."""
     s = start(gear_bearing, logger)

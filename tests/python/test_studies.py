@@ -209,8 +209,8 @@ def test_speed_sweep_curves_and_findings(studies_run):
     cfg, _, _, _, _ = studies_run
     rows = read_csv(cfg.out / "speed_sweep" / "speed_sweep.csv")
     tracks = {r["track"] for r in rows}
-    assert tracks == {"smooth", "german_low:all", "german_low:no_cross_level"}
-    assert len(rows) == 3 * len(cfg.speeds_kmh)
+    assert tracks == {"smooth", "smooth:torsional", "german_low:all", "german_low:no_cross_level"}
+    assert len(rows) == 4 * len(cfg.speeds_kmh)
     for r in rows:
         assert all(math.isfinite(float(v)) for k, v in r.items() if k != "track")
     smooth = {float(r["speed_kmh"]): r for r in rows if r["track"] == "smooth"}
@@ -224,6 +224,39 @@ def test_speed_sweep_curves_and_findings(studies_run):
             assert float(irregular[f"bearing{k}.element_force_max.peak"]) > float(
                 smooth[300][f"bearing{k}.element_force_max.peak"]
             )
+
+
+def test_fig7_full_and_torsional_models_side_by_side(studies_run):
+    """Fig. 7 (seed §3.1): peak housing and wheelset accelerations of the full model and of the classical purely
+    torsional gear pair (gear.model = torsional), side by side. What a 0.5 s smooth-track case can show, from the
+    models' physics: in the torsional model no mesh force acts along X, Y or Z, so bearing 5 (the pinion's thrust
+    bearing) carries no helical thrust — its axial RMS falls below 1 % of the full model's — and the housing's
+    lateral acceleration, which in the full model also gets the axial mesh force, is lower at every speed; the same
+    traction torque gives the same mean DTE (T over the mean mesh stiffness in both models, 1 %). The headline table
+    carries one Fig. 7 verdict per panel, consistent with its numbers."""
+    cfg, _, _, results, report = studies_run
+    rows = read_csv(cfg.out / "speed_sweep" / "speed_sweep.csv")
+    full = {float(r["speed_kmh"]): r for r in rows if r["track"] == "smooth"}
+    tors = {float(r["speed_kmh"]): r for r in rows if r["track"] == "smooth:torsional"}
+    assert set(full) == set(tors) == set(cfg.speeds_kmh)
+    for v in cfg.speeds_kmh:
+        for name in ("housing.acc_y", "housing.acc_z", "wheelset.acc_y", "wheelset.acc_z"):
+            assert math.isfinite(float(tors[v][f"{name}.peak"])) and float(tors[v][f"{name}.peak"]) >= 0
+        assert float(tors[v]["housing.acc_y.peak"]) < float(full[v]["housing.acc_y.peak"])
+        assert float(tors[v]["bearing5.force_axial.rms"]) < 1e-2 * float(full[v]["bearing5.force_axial.rms"])
+        # Same traction torque in both: the mean DTE is T over the mean mesh stiffness in both models (1 %).
+        assert float(tors[v]["mesh.dte.mean"]) == pytest.approx(float(full[v]["mesh.dte.mean"]), rel=1e-2)
+    numbers = results["speed_sweep"]["numbers"]
+    fig7 = [n for n in numbers if n["claim"].startswith("Fig. 7:")]
+    assert len(fig7) == 4
+    data = results["speed_sweep"]["data"]
+    from vtcd_studies.studies import fig7_agreement
+
+    for n, name in zip(fig7, ("housing.acc_y", "housing.acc_z", "wheelset.acc_y", "wheelset.acc_z")):
+        agrees, _ = fig7_agreement(data["speeds"], data["smooth"][(name, "peak")], data["torsional"][(name, "peak")])
+        assert n["agrees"] == agrees
+    html = report.read_text()
+    assert "Fig. 7: peak housing lateral acceleration" in html
 
 
 def test_time_history_data(studies_run):
