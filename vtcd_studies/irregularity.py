@@ -1,7 +1,7 @@
 """Track irregularity for the studies, generated in Python from the spectra of MODEL.md §6.
 
-Until the FMUs generate irregularity themselves (issue 6), the studies sample it here and feed
-it through the FMU's irregularity inputs at the wheelset's travelled distance s.
+The studies sample it here (so a case's samples are fixed by its seed, independent of the FMU's own
+generator) and feed it through the FMU's irregularity inputs at the wheelset's travelled distance s.
 
 Spectra (one-sided, Ω in rad/m, S_Ω in m²/(rad/m); the cross-level spectrum is of the
 cross-level *angle* in rad²/(rad/m)):

@@ -83,8 +83,8 @@ class Case:
     torque: float  # N·m on the rotor (per motor)
     spectrum: str = "smooth"  # "smooth" or an irregularity spectrum (irregularity.SPECTRA)
     seed: int = 0
-    # "all": vertical, alignment, cross-level and gauge; "no_cross_level": without cross-level (see README:
-    # GearBearing's housing has no roll DOF, so wheelset roll loads bearings 1-2 against a roll-rigid housing)
+    # "all": vertical, alignment, cross-level and gauge; "no_cross_level": without cross-level (kept for comparison
+    # with results from before the housing followed the axle's roll, README "Cross-level")
     components: str = "all"
     stop: float = 1.0  # s, simulated time
     settle: float = 0.2  # s, left out of the statistics: settling after the torque step at t = 0

@@ -9,13 +9,10 @@ import pathlib
 from .studies import StudyConfig
 
 CAVEATS = [
-    "GearBearing's gearbox housing has no roll degree of freedom (MODEL.md §1 gives it X, Y, Z, β only), so any "
-    "wheelset roll is resisted by bearings 1-2 against a housing that cannot roll. On a track with cross-level "
-    "irregularity this produces bearing 1-2 forces of hundreds of kN and wheel unloading (measured: a constant 1 mm "
-    "drop of one rail moves 35 kN of wheel load and puts about 220 kN on bearings 1 and 2). The 'all' irregular "
-    "variant shows this; the 'no_cross_level' variant (both rails share the vertical profile) shows the rest of "
-    "the physics. The fix belongs to the model (a housing roll DOF, or bearing 1-2 kinematics that let the housing "
-    "follow the axle's roll), not to the studies.",
+    "Cross-level irregularity: until commit 3c4ea21 the gearbox housing could not roll with the axle, so a 1 mm "
+    "cross-level step loaded bearings 1 and 2 by about 220 kN each. The housing's roll and yaw now follow the axle "
+    "(src/drive_unit/mod.rs); the 'no_cross_level' variant (both rails share the vertical profile) is kept for "
+    "comparison with older results.",
     "Fig. 7's 'model 2' is GearBearing with gear.model = torsional: the same mesh stiffness, backlash and damping act "
     "only between the pinion and gear rotations relative to the housing, and the housing takes the reaction couple "
     "(carried to the frame by the C-bracket). The seed gives no equations for its model 2 (it cites a previous "
@@ -25,7 +22,9 @@ CAVEATS = [
     "can be selected with --fmu once its adapter is written (wheelset positions for the irregularity inputs).",
     "Bearings 3 and 5 (and 4) have identical x-z orbits: the pinion (X, Y, Z, θ_p) and the housing (X, Y, Z, β_h) "
     "have no roll or yaw relative to each other, so the inner-ring offset is the same at every bearing on the pinion.",
-    "Irregularity is generated in Python (vtcd_studies.irregularity) until the FMU generates it (issue 6).",
+    "Irregularity is generated in Python (vtcd_studies.irregularity) and fed through the FMU's irregularity inputs, so "
+    "every case of a sweep sees exactly the samples its seed names; the FMU's own irregularity.source = spectrum "
+    "generator (issue 6) is not used by the studies.",
     "Each speed is a separate constant-speed run (prescribed speed) with the traction characteristic's torque "
     "applied as a step at t = 0; the seed's acceleration process is a single run through the speeds.",
 ]
