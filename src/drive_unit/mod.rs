@@ -443,6 +443,18 @@ impl DriveUnit {
             report.bearings[k] = load;
             report.deflections[k] = defl;
         }
+        // The mesh force acts at the pitch point, r_g from the gear's centre towards the pinion
+        // and r_p from the pinion's (a = r_g + r_p), not at the two centres where it is applied
+        // above. Its
+        // axial component F_y therefore also yaws the gear (by r_g·F_y,gear) and tilts the pinion
+        // (−r_p·F_y,pinion, which bearings 3–4 hand to the housing as a force couple). Without
+        // these the pair (pinion centre, gear centre) leaves a net yaw moment a·F_y on the
+        // wheelset and its housing — 2.8 kN·m at 2 kN·m of motor torque, which yawed every
+        // wheelset by ≈ 1.4 mrad against the primary suspension and ran it ≈ 3 mm off centre
+        // (issue 4). The transverse components pass through the axle's level: no roll moment.
+        let axial_on_pinion = report.mesh.force_on_pinion[1];
+        out.axle.moment[2] -= self.mesh.pitch_radius_gear() * axial_on_pinion;
+        housing_wrench.moment[2] -= self.mesh.pitch_radius_pinion() * axial_on_pinion;
         for i in 0..3 {
             f[HOUSING + i] += housing_wrench.force[i];
         }
@@ -557,5 +569,104 @@ mod tests {
                 report.cage_angles[1].to_bits()
             );
         }
+    }
+
+    /// Oracle: Newton's third law for the whole unit. Every force inside the drive unit (mesh,
+    /// bearings, C-bracket, motor mounts, coupling, stator reaction) is an action–reaction pair
+    /// between the axle, housing, pinion, motor and frame, so the sum of all their forces, and of
+    /// their roll and yaw moments about one point, is zero whatever the state (the spin/pitch
+    /// slots are torques about the parallel shafts and are left out). Evaluated over 200 random
+    /// states under 2 kN·m: bodies at their nominal points relative to the axle centre —
+    /// housing and gear at (0, d_gw, 0), pinion at (a, d_gw, 0), motor at (a, 0, 0), the frame's
+    /// reference at −axle_in_frame. Tolerance 1e-9 of the mesh force's moment a·F_m (round-off).
+    /// Before the mesh's axial force was applied at the pitch point, the yaw sum was a·F_y,pinion
+    /// (≈ 2.8 kN·m at 2 kN·m: issue 4's lateral drift under traction).
+    #[test]
+    fn internal_forces_leave_no_net_force_roll_or_yaw_moment() {
+        let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
+        let axle_in_frame = [1.25, 0.0, 0.3];
+        let unit = DriveUnit::new(&params.drive_unit, axle_in_frame, 200.0).unwrap();
+        let a = unit.mesh.centre_distance();
+        let dg = unit.params.gear_lateral_offset;
+        let cross = |r: [f64; 3], f: [f64; 3]| {
+            [
+                r[1] * f[2] - r[2] * f[1],
+                r[2] * f[0] - r[0] * f[2],
+                r[0] * f[1] - r[1] * f[0],
+            ]
+        };
+        let mut state: u64 = 0x5EED_0F_1A7E_2A1;
+        let mut uniform = move || {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let gravity = unit.gravity();
+        let mut out = DriveUnitForces::default();
+        let mut report = DriveUnitReport::default();
+        let mut largest_mesh: f64 = 0.0;
+        for _ in 0..200 {
+            let mut q = [0.0; DOF];
+            let mut qd = [0.0; DOF];
+            for (i, (x, v)) in q.iter_mut().zip(qd.iter_mut()).enumerate() {
+                *x = 6e-5 * (2.0 * uniform() - 1.0);
+                *v = 0.1 * (2.0 * uniform() - 1.0);
+                if i == MOTOR + 3 || i == PINION + 3 {
+                    *x *= 100.0;
+                }
+            }
+            let axle_rotation = 1e-3 * uniform();
+            unit.evaluate(
+                &q,
+                &qd,
+                &BodyMotion::default(),
+                axle_rotation,
+                0.0,
+                &BodyMotion::default(),
+                2000.0,
+                &mut out,
+                &mut report,
+            );
+            largest_mesh = largest_mesh.max(report.mesh.force.abs());
+            let own = |base: usize| [0, 1, 2].map(|i| out.own[base + i] - gravity[base + i]);
+            let frame_reference = axle_in_frame.map(|x| -x);
+            let bodies = [
+                ([0.0, dg, 0.0], own(HOUSING)),
+                ([a, dg, 0.0], own(PINION)),
+                ([a, 0.0, 0.0], own(MOTOR)),
+                (frame_reference, out.frame.force),
+                ([0.0; 3], out.axle.force),
+            ];
+            let mut force = [0.0; 3];
+            let mut moment = [
+                out.axle.moment[0] + out.frame.moment[0],
+                0.0,
+                out.axle.moment[2] + out.frame.moment[2],
+            ];
+            for (at, f) in bodies {
+                let m = cross(at, f);
+                for i in 0..3 {
+                    force[i] += f[i];
+                    moment[i] += m[i];
+                }
+            }
+            let scale = a * report.mesh.force.abs().max(1.0);
+            for i in 0..3 {
+                assert!(force[i].abs() < 1e-9 * scale / a, "force {force:?}");
+            }
+            assert!(
+                moment[0].abs() < 1e-9 * scale,
+                "roll {moment:?} (a F_m = {scale})"
+            );
+            assert!(
+                moment[2].abs() < 1e-9 * scale,
+                "yaw {moment:?} (a F_m = {scale})"
+            );
+        }
+        assert!(
+            largest_mesh > 1e4,
+            "the mesh must carry load: {largest_mesh}"
+        );
     }
 }
