@@ -595,7 +595,7 @@ mod tests {
                 r[0] * f[1] - r[1] * f[0],
             ]
         };
-        let mut state: u64 = 0x5EED_0F_1A7E_2A1;
+        let mut state: u64 = 0x5EED_0F1A_7E2A_1234;
         let mut uniform = move || {
             state ^= state >> 12;
             state ^= state << 25;
