@@ -9,6 +9,7 @@ use vtcd::fmi::model::{InstanceContext, Model};
 use vtcd::fmi::store::{Value, VariableStore};
 use vtcd::generated::vehicle_track::{vr, DESCRIPTION};
 use vtcd::models::vehicle_track::params::{VehicleTrackParams, DEFAULT_PARAMETERS_JSON};
+use vtcd::models::vehicle_track::stability::LinearMode;
 use vtcd::models::vehicle_track::{
     VehicleTrack, CARBODY, GEARBOX_VR_STRIDE, PITCH, WHEELSETS, WHEELSET_VR_STRIDE, Y, Z,
 };
@@ -403,6 +404,21 @@ fn decay_rate_of(mut setup: Setup) -> f64 {
     let mut y = Vec::new();
     run.run(2500, h, |_| 0.0, |r| y.push(r.x(coordinate)));
     let window = 250;
+    // A motion that grew past the kick (to the flange, where it settles in a limit cycle) has
+    // a flat ln(amplitude) that the slope below would misread as neutral or decaying: report
+    // its growth from the kick to its largest window amplitude instead.
+    let (grown_at, grown) = (1..10)
+        .map(|k| {
+            let w = &y[k * window..(k + 1) * window];
+            let (lo, hi) = w
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+            (k, 0.5 * (hi - lo))
+        })
+        .fold((0, 0.0), |best, c| if c.1 > best.1 { c } else { best });
+    if grown > kick {
+        return (grown / kick).ln() / ((grown_at as f64 + 0.5) * window as f64 * h);
+    }
     let mut points = Vec::new();
     for k in 1..10 {
         let w = &y[k * window..(k + 1) * window];
@@ -433,19 +449,31 @@ fn decay_rate_of(mut setup: Setup) -> f64 {
 /// constant over 10 s (a 2.5 s record cannot tell that from a neutral limit cycle).
 const NOT_DECAYING: f64 = -0.1;
 
-/// Bisection on the decay rate between `lo` (decays) and `hi` [km/h], to 20 km/h: the speed
-/// where σ rises above [`NOT_DECAYING`]. None when the motion still decays at `hi`.
-fn critical_speed(conicity: f64, mut lo: f64, mut hi: f64) -> Option<(f64, f64)> {
-    let sigma_hi = lateral_decay_rate(hi, conicity);
-    println!("  λ = {conicity}: {hi} km/h: decay rate {sigma_hi:.3} 1/s");
-    if sigma_hi < NOT_DECAYING {
+/// The least-damped lateral eigenvalue of the linearised car (`stability`: numerical Jacobian
+/// of the equations of motion at the initialized running state, smooth track, no torque) with
+/// constant conicity λ at `speed_kmh`, over the modes of 0.3–20 Hz (the carbody's, the bogies'
+/// and the wheelsets' lateral modes; the gear and bearing modes are at kHz).
+fn least_damped_mode(speed_kmh: f64, conicity: f64) -> LinearMode {
+    let mut setup = Setup::at(kmh(speed_kmh));
+    setup.reals.push((vr::WHEEL_RAIL_CONICITY, conicity));
+    setup
+        .integers
+        .push((vr::WHEEL_RAIL_CONTACT_MODEL, CONSTANT_CONICITY));
+    let mut run = Run::new(&setup);
+    run.model.linear_modes(0.3, 20.0).unwrap().remove(0)
+}
+
+/// The linear critical speed [km/h] by bisection (to 2 km/h) on the sign of the least-damped
+/// eigenvalue's real part between `lo` (stable) and `hi` (unstable); `None` if not bracketed.
+fn linear_critical_speed(conicity: f64, mut lo: f64, mut hi: f64) -> Option<(f64, f64)> {
+    if least_damped_mode(lo, conicity).eigenvalue.re > 0.0
+        || least_damped_mode(hi, conicity).eigenvalue.re < 0.0
+    {
         return None;
     }
-    while hi - lo > 20.0 {
+    while hi - lo > 2.0 {
         let mid = 0.5 * (lo + hi);
-        let sigma = lateral_decay_rate(mid, conicity);
-        println!("  λ = {conicity}: {mid:.1} km/h: decay rate {sigma:.3} 1/s");
-        if sigma < NOT_DECAYING {
+        if least_damped_mode(mid, conicity).eigenvalue.re < 0.0 {
             lo = mid;
         } else {
             hi = mid;
@@ -454,53 +482,120 @@ fn critical_speed(conicity: f64, mut lo: f64, mut hi: f64) -> Option<(f64, f64)>
     Some((lo, hi))
 }
 
-/// Oracle: Lyapunov stability of straight-track running (issue 4): at 300 and 350 km/h the
-/// kicked wheelset's lateral motion decays (σ < 0). The critical speed is then located by
-/// bisection on the sign of σ ([`critical_speed`]) between 350 km/h and the top of
-/// `vehicle.speed_start`'s range (1440 km/h) and reported. The same search at a worn-wheel
-/// conicity λ = 0.15 must find a finite critical speed, which checks that the test can see
-/// instability at all (whether it is lower than the default's, the classical trend
-/// V_c ∝ 1/√λ of Wickens' linear theory, is printed: see the comment at the end). The numbers are of this constant-conicity model (no gravitational
-/// stiffness, linear creep up to saturation); profile-based contact will change them.
+/// Oracle: Lyapunov stability of straight-track running (issue 4), by two methods.
+///
+/// 1. The kicked wheelset ([`lateral_decay_rate`]): at 300 and 350 km/h with the default
+///    λ = 0.03 the 2 mm kick decays (σ < −0.1 1/s).
+/// 2. The eigenvalues of the linearised car (`vehicle_track::stability`): the least-damped
+///    mode at 300 km/h must have the kick's decay rate (within 25 %: the kick excites the two
+///    bogies' near-equal modes and the fit spans 2.25 s), and the critical speed is where its
+///    real part changes sign (bisection).
+///
+/// At a worn-wheel conicity λ = 0.15 the critical speed must be lower than at λ = 0.03 (the
+/// classical trend of Wickens' linear theory, V_c falling with λ) and the kick at 300 km/h
+/// must grow, as the eigenvalue says. The unstable mode at both critical speeds is bogie
+/// hunting (the frames and wheelsets move, the carbody's lateral amplitude stays below half of
+/// theirs). Found: λ = 0.03 → 414–415 km/h, 3.7 Hz; λ = 0.15 → 129–130 km/h, 3.4 Hz. An earlier
+/// version located the critical speed by bisection on the kick's σ alone: at λ = 0.15 the kick
+/// grows to the flange and settles in a limit cycle there, whose flat ln(amplitude) read as
+/// neutral or decaying (σ within ±0.4 1/s over 770–1440 km/h), so it reported 822–833 km/h.
+/// The numbers are those of this constant-conicity model (no gravitational stiffness, linear
+/// creep up to saturation, the soft primary yaw stiffness 2·K_x·b² = 1.96 MN·m/rad of MODEL.md
+/// §3, 50 kN·s/m yaw dampers).
 #[test]
 fn lateral_kick_decays_at_300_and_350_km_h_and_critical_speed_is_found() {
     let nominal = params().contact_geometry.equivalent_conicity;
+    let mut sigma_300 = 0.0;
     for speed in [300.0, 350.0] {
         let sigma = lateral_decay_rate(speed, nominal);
-        println!("λ = {nominal}: {speed} km/h: lateral decay rate {sigma:.3} 1/s");
+        println!("λ = {nominal}: {speed} km/h: kicked decay rate {sigma:.3} 1/s");
         assert!(
             sigma < NOT_DECAYING,
             "{speed} km/h: lateral motion does not decay (sigma = {sigma})"
         );
-    }
-    let top = 400.0 * 3.6;
-    let nominal_critical = critical_speed(nominal, 350.0, top);
-    match nominal_critical {
-        Some((lo, hi)) => {
-            println!("λ = {nominal}: critical speed between {lo:.0} and {hi:.0} km/h")
+        if speed == 300.0 {
+            sigma_300 = sigma;
         }
-        None => println!("λ = {nominal}: critical speed above {top:.0} km/h"),
     }
+    let mode = least_damped_mode(300.0, nominal);
+    println!(
+        "λ = {nominal}: 300 km/h: least-damped eigenvalue {:.3} {:+.3}i 1/s ({:.2} Hz, {}), kick {sigma_300:.3} 1/s",
+        mode.eigenvalue.re,
+        mode.eigenvalue.im,
+        mode.frequency(),
+        mode.dominant_body()
+    );
+    assert!((mode.eigenvalue.re / sigma_300 - 1.0).abs() < 0.25);
     let worn = 0.15;
-    let worn_critical = critical_speed(worn, 100.0, top);
-    println!("λ = {worn}: critical speed {worn_critical:?} km/h");
-    // The test must be able to see instability: the worn-wheel conicity has a finite critical
-    // speed. Open finding (issue 4 note): since the housing's roll and yaw follow the axle
-    // (drive_unit), the default λ = 0.03 goes unstable near 420–435 km/h while λ = 0.15 does so
-    // only near 820–830 km/h, the reverse of Wickens' V_c ∝ 1/√λ for bogie hunting; σ(v) at
-    // λ = 0.15 stays within ±0.4 1/s over 770–1440 km/h, so that bisection is ill-conditioned.
-    // Printed, not asserted, until the mode shapes are examined.
-    let (_, worn_hi) = worn_critical.expect("a worn-wheel conicity must have a critical speed");
-    if let Some((lo, _)) = nominal_critical {
+    let kick_worn = lateral_decay_rate(300.0, worn);
+    let mode_worn = least_damped_mode(300.0, worn);
+    println!(
+        "λ = {worn}: 300 km/h: kick {kick_worn:.3} 1/s, least-damped eigenvalue {:.3} 1/s ({:.2} Hz)",
+        mode_worn.eigenvalue.re,
+        mode_worn.frequency()
+    );
+    assert!(kick_worn > 0.0 && mode_worn.eigenvalue.re > 0.0);
+    let top = 400.0 * 3.6;
+    let mut found = Vec::new();
+    for (conicity, lo) in [(nominal, 350.0), (worn, 50.0)] {
+        let (v_lo, v_hi) = linear_critical_speed(conicity, lo, top)
+            .expect("the critical speed must lie within the speed range");
+        let mode = least_damped_mode(v_hi, conicity);
+        let s = &mode.lateral_shape;
         println!(
-            "ordering λ = {nominal} vs λ = {worn}: {}",
-            if lo >= worn_hi {
-                "as Wickens' trend"
-            } else {
-                "reversed (open finding)"
-            }
+            "λ = {conicity}: linear critical speed {v_lo:.0}–{v_hi:.0} km/h; unstable mode {:.2} Hz ({}), lateral amplitudes carbody {:.2} {:.2}, frames {:.2} {:.2}, wheelsets {:.2} {:.2} {:.2} {:.2}",
+            mode.frequency(),
+            mode.dominant_body(),
+            s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]
         );
+        let carbody = s[0].max(s[1]);
+        let running_gear = s[2..].iter().copied().fold(0.0, f64::max);
+        assert!(
+            carbody < 0.5 * running_gear,
+            "λ = {conicity}: not bogie hunting"
+        );
+        found.push(v_hi);
     }
+    assert!(
+        found[1] < found[0],
+        "V_c(λ = 0.15) = {} km/h must be below V_c(λ = 0.03) = {} km/h",
+        found[1],
+        found[0]
+    );
+}
+
+/// Oracle for the linearisation (`vehicle_track::stability`): the closed-form carbody bounce
+/// frequency of [`carbody_bounce_and_pitch_frequencies_match_the_closed_form`] (the two-mass
+/// chain, same parameter edit: secondary vertical damping cut to 5 %). The eigenvalue whose
+/// mode has its largest amplitude at the carbody's Z must have |s|/2π within 3 % of it.
+#[test]
+fn linearised_car_has_the_closed_form_bounce_frequency() {
+    let p = params();
+    let file = parameter_file("eigen_bounce", |p| {
+        p.secondary.air_spring.damping[2] *= 0.05;
+    });
+    let ks = 2.0 * p.secondary.air_spring.stiffness[2];
+    let kp = 4.0 * p.primary.per_axlebox.stiffness[2];
+    let frame = p.bogie_frame.mass + 2.0 * p.drive_unit.motor_mass;
+    let f_closed = chain_frequency(0.5 * p.carbody.mass, frame, ks, kp);
+    let mut run = Run::new(&Setup {
+        reals: vec![(vr::VEHICLE_SPEED_START, kmh(100.0))],
+        parameters_file: Some(file.clone()),
+        ..Default::default()
+    });
+    let modes = run.model.linear_modes(0.1, 20.0).unwrap();
+    std::fs::remove_file(&file).ok();
+    let bounce = modes
+        .iter()
+        .find(|m| m.amplitudes[CARBODY + Z] == 1.0)
+        .expect("a carbody bounce mode");
+    let f = bounce.eigenvalue.norm() / (2.0 * PI);
+    println!(
+        "linearised carbody bounce {f:.4} Hz (damping ratio {:.3}) vs closed form {f_closed:.4} Hz ({:+.2} %)",
+        bounce.damping_ratio(),
+        100.0 * (f / f_closed - 1.0)
+    );
+    assert!((f / f_closed - 1.0).abs() < 0.03);
 }
 
 /// Oracle: GearBearing (a second model of the same drive unit, issue 3) and the kinematics of

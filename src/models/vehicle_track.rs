@@ -74,6 +74,7 @@
 //! their zero-force offsets are found by a fixed-point iteration around the Newton solve.
 
 pub mod params;
+pub mod stability;
 pub mod suspension;
 pub mod system;
 
