@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- VehicleTrack: the 90-DOF CRH380A-type motor car (carbody, two bogie frames, four wheelsets, four drive units with
-     helical gear pair and five rolling bearings each) on a rigid, irregular track.
+     helical gear pair and five rolling bearings each) on a rigid, irregular track or a flexible slab track (the default).
      Source of truth for the variables: build.rs generates the Rust tables from this file; see modelDescription/README.md.
-     Value references: gearboxK outputs at 1000 + 100(K-1) + j, wheelsetK outputs at 1500 + 10(K-1) + j (the model relies on these strides). -->
+     Value references: gearboxK outputs at 1000 + 100(K-1) + j, wheelsetK outputs at 1500 + 10(K-1) + j, trackK.left/right.rail_displacement at 1640 + 2(K-1) + side (the model relies on these strides). -->
 <fmiModelDescription fmiVersion="2.0" modelName="VehicleTrack" guid="$GUID"
-  description="vtcd motor car: 90-DOF vehicle with four gear transmissions on rigid irregular track (Zhai explicit integration)"
+  description="vtcd motor car: 90-DOF vehicle with four gear transmissions on flexible slab track or rigid irregular track (Zhai explicit integration)"
   generationTool="vtcd" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false"
     canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"
@@ -33,8 +33,8 @@
     </SimpleType>
     <SimpleType name="TrackModel" description="Track subsystem under the wheels">
       <Enumeration>
-        <Item name="rigid" value="1" description="Rigid rails with the irregularity inputs; no track DOFs"/>
-        <Item name="slab" value="2" description="Flexible slab track (rails on pads on slabs on CA mortar): not yet available, rejected at initialization"/>
+        <Item name="rigid" value="1" description="Rigid rails carrying the irregularity; no track DOFs"/>
+        <Item name="slab" value="2" description="Flexible slab track: two CHN60 Timoshenko rails by modes (vertical, lateral, torsion) on discrete pads on CRTS-type slab plates on CA mortar, in a window moving with the car (the default)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ContactModel" description="Wheel-rail contact geometry">
@@ -152,7 +152,7 @@
     <!-- 38 --><ScalarVariable name="parameters.file" valueReference="116" causality="parameter" variability="fixed"
       description="JSON file with the remaining physical parameters (path, absolute or relative to the FMU&#x27;s resources/); empty: the built-in CRH380A-type set, also shipped as resources/parameters.json"><String start=""/></ScalarVariable>
     <!-- 39 --><ScalarVariable name="track.model" valueReference="117" causality="parameter" variability="fixed"
-      description="Track model: rigid (irregular rigid rails, no track DOFs) or slab (flexible slab track, not yet available: rejected at initialization)"><Enumeration declaredType="TrackModel" start="1"/></ScalarVariable>
+      description="Track model: slab (default; flexible slab track coupled to the car in one Zhai system, MODEL.md section 4) or rigid (irregular rigid rails, no track DOFs; the rail and slab outputs stay 0)"><Enumeration declaredType="TrackModel" start="2"/></ScalarVariable>
     <!-- 40 --><ScalarVariable name="wheel_rail.contact_model" valueReference="118" causality="parameter" variability="fixed"
       description="Wheel-rail contact: profile (LMA wheel on 60E1 rail at 1:40, gauge 1435 mm, flange-back 1353 mm, rigid-contact table with Hertz and Kalker coefficients per row) or constant_conicity (straight cones of wheel_rail.conicity)"><Enumeration declaredType="ContactModel" start="1"/></ScalarVariable>
     <!-- 41 --><ScalarVariable name="irregularity.source" valueReference="119" causality="parameter" variability="fixed"
@@ -180,7 +180,7 @@
     <!-- 52 --><ScalarVariable name="model.dof_count" valueReference="200" causality="calculatedParameter" variability="fixed"
       description="Degrees of freedom of the vehicle (carbody 6, two bogie frames 6, four wheelsets 6, four drive units 12)"><Integer /></ScalarVariable>
     <!-- 53 --><ScalarVariable name="model.track_dof_count" valueReference="201" causality="calculatedParameter" variability="fixed"
-      description="Degrees of freedom of the track (0 on rigid track)"><Integer /></ScalarVariable>
+      description="Degrees of freedom of the track: rail modes (both rails, vertical and lateral bending with their rotations, torsion) and slab coordinates in the window; 0 on rigid track"><Integer /></ScalarVariable>
     <!-- 54 --><ScalarVariable name="vehicle.mass" valueReference="202" causality="calculatedParameter" variability="fixed"
       description="Total mass of the motor car (carbody, frames, wheelsets with gear wheels, motors, housings, pinions)"><Real unit="kg"/></ScalarVariable>
     <!-- 55 --><ScalarVariable name="gear.ratio" valueReference="203" causality="calculatedParameter" variability="fixed"
@@ -643,6 +643,46 @@
       description="Motor 3 torque applied (from the input or the characteristic)"><Real unit="N.m"/></ScalarVariable>
     <!-- 284 --><ScalarVariable name="motor4.traction_torque" valueReference="1633" causality="output" variability="continuous"
       description="Motor 4 torque applied (from the input or the characteristic)"><Real unit="N.m"/></ScalarVariable>
+    <!-- 285 --><ScalarVariable name="track.window.support_count" valueReference="130" causality="parameter" variability="fixed"
+      description="Slab track: rail supports per rail in the moving window, a power of two and a multiple of 8 (one slab); 128: an 80.5 m window, at least 27 m (30 rail decay lengths) from every wheel to either end"><Integer start="128" min="16" max="1024"/></ScalarVariable>
+    <!-- 286 --><ScalarVariable name="track.window.rail_cutoff_frequency" valueReference="131" causality="parameter" variability="fixed"
+      description="Slab track: cut-off frequency of the rail modes (2 kHz: issue 5, above the pinned-pinned frequency near 1.1 kHz); each rail field keeps the larger of this count and track.window.modes_per_support times the support count"><Real unit="Hz" start="2000" min="100" max="20000"/></ScalarVariable>
+    <!-- 287 --><ScalarVariable name="track.window.modes_per_support" valueReference="132" causality="parameter" variability="fixed"
+      description="Slab track: least number of rail modes per support in each rail field (4.5: the deflection between supports converges, track::params WindowParams)"><Real start="4.5" min="0" max="16"/></ScalarVariable>
+    <!-- 288 --><ScalarVariable name="track.fastener.vertical_stiffness" valueReference="133" causality="parameter" variability="fixed"
+      description="Slab track: vertical stiffness of each rail pad (40 MN/m, MODEL.md section 4)"><Real unit="N/m" start="4e7" min="1e6" max="1e10"/></ScalarVariable>
+    <!-- 289 --><ScalarVariable name="track.fastener.vertical_damping" valueReference="134" causality="parameter" variability="fixed"
+      description="Slab track: vertical damping of each rail pad (50 kN.s/m, MODEL.md section 4)"><Real unit="N.s/m" start="5e4" min="0" max="1e7"/></ScalarVariable>
+    <!-- 290 --><ScalarVariable name="track.fastener.lateral_stiffness" valueReference="135" causality="parameter" variability="fixed"
+      description="Slab track: lateral stiffness of each rail pad (15 MN/m, MODEL.md section 4)"><Real unit="N/m" start="1.5e7" min="1e6" max="1e10"/></ScalarVariable>
+    <!-- 291 --><ScalarVariable name="track.fastener.lateral_damping" valueReference="136" causality="parameter" variability="fixed"
+      description="Slab track: lateral damping of each rail pad (50 kN.s/m, MODEL.md section 4)"><Real unit="N.s/m" start="5e4" min="0" max="1e7"/></ScalarVariable>
+    <!-- 292 --><ScalarVariable name="track.mortar.vertical_stiffness" valueReference="137" causality="parameter" variability="fixed"
+      description="Slab track: equivalent vertical CA-mortar stiffness per rail seat, smeared over the slab (240 MN/m, MODEL.md section 4)"><Real unit="N/m" start="2.4e8" min="1e6" max="1e11"/></ScalarVariable>
+    <!-- 293 --><ScalarVariable name="track.mortar.vertical_damping" valueReference="138" causality="parameter" variability="fixed"
+      description="Slab track: equivalent vertical CA-mortar damping per rail seat (54 kN.s/m, MODEL.md section 4)"><Real unit="N.s/m" start="5.4e4" min="0" max="1e7"/></ScalarVariable>
+    <!-- 294 --><ScalarVariable name="track.slab.cutoff_frequency" valueReference="139" causality="parameter" variability="fixed"
+      description="Slab track: cut-off frequency of the slab plate modes (600 Hz: 5 times the rail-pad-slab resonance, track::params SlabParams)"><Real unit="Hz" start="600" min="50" max="5000"/></ScalarVariable>
+    <!-- 295 --><ScalarVariable name="track1.left.rail_displacement" valueReference="1640" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the left rail (positive downward) at the contact of wheelset 1, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 296 --><ScalarVariable name="track1.right.rail_displacement" valueReference="1641" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the right rail (positive downward) at the contact of wheelset 1, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 297 --><ScalarVariable name="track2.left.rail_displacement" valueReference="1642" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the left rail (positive downward) at the contact of wheelset 2, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 298 --><ScalarVariable name="track2.right.rail_displacement" valueReference="1643" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the right rail (positive downward) at the contact of wheelset 2, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 299 --><ScalarVariable name="track3.left.rail_displacement" valueReference="1644" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the left rail (positive downward) at the contact of wheelset 3, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 300 --><ScalarVariable name="track3.right.rail_displacement" valueReference="1645" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the right rail (positive downward) at the contact of wheelset 3, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 301 --><ScalarVariable name="track4.left.rail_displacement" valueReference="1646" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the left rail (positive downward) at the contact of wheelset 4, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 302 --><ScalarVariable name="track4.right.rail_displacement" valueReference="1647" causality="output" variability="continuous"
+      description="Slab track: vertical displacement of the right rail (positive downward) at the contact of wheelset 4, without the irregularity and the contact's series residual flexibility; 0 on rigid track"><Real unit="m"/></ScalarVariable>
+    <!-- 303 --><ScalarVariable name="track.fastener_force_max" valueReference="1650" causality="output" variability="continuous"
+      description="Slab track: largest vertical rail-pad force magnitude over all supports of both rails in the window; 0 on rigid track"><Real unit="N"/></ScalarVariable>
+    <!-- 304 --><ScalarVariable name="slab.acc_z" valueReference="1651" causality="output" variability="continuous"
+      description="Slab track: vertical acceleration of the slab under the leading wheelset (wheelset 1), mean of the two rail lines (positive downward; 0 over a slab joint and on rigid track)"><Real unit="m/s2"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -868,6 +908,16 @@
       <Unknown index="282"/>
       <Unknown index="283"/>
       <Unknown index="284"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="52"/>
@@ -1103,6 +1153,16 @@
       <Unknown index="282"/>
       <Unknown index="283"/>
       <Unknown index="284"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

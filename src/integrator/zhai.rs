@@ -327,6 +327,15 @@ impl ZhaiIntegrator {
         &self.state.a_prev
     }
 
+    /// X_n, V_n, A_n and A_{n−1} for in-place changes between steps that the system makes to
+    /// its own coordinates (a moving track window re-projects its modal coordinates); the
+    /// lengths cannot change. Applying the same map to all four keeps the next step's history
+    /// consistent.
+    pub fn vectors_mut(&mut self) -> (&mut [f64], &mut [f64], &mut [f64], &mut [f64]) {
+        let s = &mut self.state;
+        (&mut s.x, &mut s.v, &mut s.a, &mut s.a_prev)
+    }
+
     /// Number of steps since `initialize`.
     pub fn steps(&self) -> u64 {
         self.state.steps

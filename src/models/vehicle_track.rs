@@ -74,6 +74,7 @@
 //! their zero-force offsets are found by a fixed-point iteration around the Newton solve.
 
 pub mod params;
+pub mod slab;
 pub mod suspension;
 pub mod system;
 
@@ -89,9 +90,11 @@ use crate::models::stepping::{substep_time, substeps};
 use crate::models::wheelset::{
     ConstantConicityContact, ContactModel, ProfileContact, WheelRailContact,
 };
+use crate::track::TrackParams;
 use crate::wheel_rail::resistance::DavisResistance;
 use params::{VehicleTrackParams, DEFAULT_PARAMETERS_JSON};
 use serde::{Deserialize, Serialize};
+use slab::SlabCoupling;
 use system::{MaxwellUpdate, SpeedMode, System};
 
 /// Number of vehicle degrees of freedom (`model.dof_count`).
@@ -158,6 +161,7 @@ pub(crate) const MINIMUM_QUOTIENT_LOAD: f64 = 1.0;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum TrackModel {
     Rigid,
+    Slab,
 }
 
 /// The VehicleTrack model.
@@ -216,15 +220,39 @@ impl VehicleTrack {
     fn track_model(vars: &VariableStore) -> Result<TrackModel, ModelError> {
         match vars.integer(vr::TRACK_MODEL)? {
             1 => Ok(TrackModel::Rigid),
-            2 => Err(ModelError(
-                "parameter 'track.model' = slab (2) is not yet available: the flexible slab track comes with the next issue; use track.model = rigid (1)".into(),
-            )),
+            2 => Ok(TrackModel::Slab),
             other => Err(ModelError::parameter(
                 "track.model",
                 other,
                 "rigid (1) or slab (2)",
             )),
         }
+    }
+
+    /// The slab track's parameters: the library's defaults (CHN60, WJ-type pads, CRTS slab on
+    /// CA mortar, with their sources in [`crate::track::params`]) with the FMU's `track.*`
+    /// parameters over them.
+    fn track_params(vars: &VariableStore) -> Result<TrackParams, ModelError> {
+        let mut p = TrackParams::default();
+        let count = vars.integer(vr::TRACK_WINDOW_SUPPORT_COUNT)?;
+        p.window.support_count = usize::try_from(count).map_err(|_| {
+            ModelError::parameter(
+                "track.window.support_count",
+                count,
+                "a power of two holding at least two whole slabs",
+            )
+        })?;
+        p.window.rail_cutoff_frequency = real(vars, vr::TRACK_WINDOW_RAIL_CUTOFF_FREQUENCY)?;
+        p.window.modes_per_support = real(vars, vr::TRACK_WINDOW_MODES_PER_SUPPORT)?;
+        p.fastener.vertical_stiffness = real(vars, vr::TRACK_FASTENER_VERTICAL_STIFFNESS)?;
+        p.fastener.vertical_damping = real(vars, vr::TRACK_FASTENER_VERTICAL_DAMPING)?;
+        p.fastener.lateral_stiffness = real(vars, vr::TRACK_FASTENER_LATERAL_STIFFNESS)?;
+        p.fastener.lateral_damping = real(vars, vr::TRACK_FASTENER_LATERAL_DAMPING)?;
+        p.mortar.vertical_stiffness = real(vars, vr::TRACK_MORTAR_VERTICAL_STIFFNESS)?;
+        p.mortar.vertical_damping = real(vars, vr::TRACK_MORTAR_VERTICAL_DAMPING)?;
+        p.slab.cutoff_frequency = real(vars, vr::TRACK_SLAB_CUTOFF_FREQUENCY)?;
+        p.validate().map_err(slab::track_error)?;
+        Ok(p)
     }
 
     /// Builds the equations of motion from the parameters in `vars`.
@@ -287,6 +315,11 @@ impl VehicleTrack {
         let friction = real(vars, vr::WHEEL_RAIL_FRICTION_COEFFICIENT)?;
         let excitation = self.excitation(vars, &units[0], r0)?;
         let mut sys = System::new(p, units, contact, davis, speed_mode, friction, excitation);
+        if Self::track_model(vars)? == TrackModel::Slab {
+            // The window is centred on the car at s = 0.
+            let centre = sys.track_offsets.iter().sum::<f64>() / 4.0;
+            sys.track = Some(SlabCoupling::new(&Self::track_params(vars)?, centre)?);
+        }
         read_inputs(vars, &mut sys, real(vars, vr::VEHICLE_SPEED_START)?)?;
         Ok(sys)
     }
@@ -346,14 +379,41 @@ impl VehicleTrack {
         self.system.as_ref().map(|s| s.track_offsets)
     }
 
-    /// Positions of the 91 coordinates (see the module doc) [m, rad], once initialized.
+    /// Positions of the 91 car coordinates (see the module doc) [m, rad], once initialized.
     pub fn positions(&self) -> Option<&[f64]> {
-        self.integrator.as_ref().map(|i| i.position())
+        self.integrator
+            .as_ref()
+            .map(|i| system::split_state(i.position()).0)
     }
 
-    /// Velocities of the 91 coordinates [m/s, rad/s], once initialized.
+    /// Velocities of the 91 car coordinates [m/s, rad/s], once initialized.
     pub fn velocities(&self) -> Option<&[f64]> {
-        self.integrator.as_ref().map(|i| i.velocity())
+        self.integrator
+            .as_ref()
+            .map(|i| system::split_state(i.velocity()).0)
+    }
+
+    /// Positions of the slab track's coordinates (empty on rigid track), once initialized.
+    pub fn track_positions(&self) -> Option<&[f64]> {
+        self.integrator
+            .as_ref()
+            .map(|i| system::split_state(i.position()).1)
+    }
+
+    /// The slab track and its coupling (None on rigid track or before initialization).
+    pub fn slab_track(&self) -> Option<&SlabCoupling> {
+        self.system.as_ref().and_then(|s| s.track.as_ref())
+    }
+
+    /// Rail displacement (+ down) at each wheel's contact, per wheelset left then right, from
+    /// the last evaluation [m]; zeros on rigid track.
+    pub fn rail_displacements(&self) -> [[f64; 2]; 4] {
+        let Some(track) = self.slab_track() else {
+            return [[0.0; 2]; 4];
+        };
+        std::array::from_fn(|w| {
+            [0, 1].map(|side| track.rail_state(2 * w + side).vertical_displacement)
+        })
     }
 
     /// Adds `displacement` [m or rad] and `velocity` [m/s or rad/s] to coordinate `coordinate`
@@ -389,14 +449,30 @@ impl VehicleTrack {
         let (Some(sys), Some(integ)) = (self.system.as_mut(), self.integrator.as_ref()) else {
             return Err(ModelError("VehicleTrack is not initialized".into()));
         };
-        let x = integ.position();
-        let v = integ.velocity();
-        let a = integ.acceleration();
+        let (x, xt) = system::split_state(integ.position());
+        let (v, vt) = system::split_state(integ.velocity());
+        let (a, at_track) = system::split_state(integ.acceleration());
         let at = |s: &[f64], i: usize| s.get(i).copied().unwrap_or(f64::NAN);
         // Re-evaluate the forces at the current state so that every output is of time t.
         let mut f = [0.0; STATE];
         sys.maxwell = MaxwellUpdate::Hold;
-        sys.forces(x, v, &mut f);
+        sys.coupled_forces(x, v, xt, vt, &mut f)?;
+        // Slab-track outputs (0 on rigid track).
+        let mut rail = [0.0; slab::CONTACTS];
+        let (mut fastener, mut slab_acc) = (0.0, 0.0);
+        if let Some(track) = sys.track.as_ref() {
+            for (i, r) in rail.iter_mut().enumerate() {
+                *r = track.rail_state(i).vertical_displacement;
+            }
+            fastener = track.fastener_force_max();
+            let lead = at(x, DISTANCE) + sys.track_offsets[slab::LEADING];
+            slab_acc = track.slab_acceleration(at_track, lead)?;
+        }
+        for (i, r) in rail.into_iter().enumerate() {
+            vars.set_real(vr::TRACK1_LEFT_RAIL_DISPLACEMENT + i as u32, r)?;
+        }
+        vars.set_real(vr::TRACK_FASTENER_FORCE_MAX, fastener)?;
+        vars.set_real(vr::SLAB_ACC_Z, slab_acc)?;
         let s = &sys.scratch;
         for (k, (report, &base)) in s.unit_reports.iter().zip(&UNITS).enumerate() {
             let o = GEARBOX_VR_STRIDE * k as u32;
@@ -559,6 +635,63 @@ fn static_unknowns() -> Vec<usize> {
     (0..STATE).filter(|i| !fixed.contains(i)).collect()
 }
 
+/// Static equilibrium of the car on its track: on rigid track [`static_equilibrium`]; on slab
+/// track a fixed point of (car equilibrium on the deflected rails → wheel loads → track static
+/// deflection under them, [`SlabCoupling::static_deflection`]) until the wheel loads change by
+/// less than 1e-9 of their mean. Returns the car's and the track's positions.
+fn static_equilibrium_on_track(sys: &mut System) -> Result<([f64; STATE], Vec<f64>), ModelError> {
+    sys.rail_motion = Default::default();
+    let mut x = static_equilibrium(sys)?;
+    let Some(n) = sys.track.as_ref().map(SlabCoupling::dof_count) else {
+        return Ok((x, Vec::new()));
+    };
+    let (mut xt, zeros) = (vec![0.0; n], vec![0.0; n]);
+    let scale = sys.total_mass * system::GRAVITY / 8.0;
+    let mut previous = sys.static_wheel_loads;
+    let offsets = sys.track_offsets;
+    for _ in 0..30 {
+        let lateral = WHEELSETS.map(|w| x[w + Y]);
+        let rails = sys.rail_lateral();
+        let wheels = sys.scratch.wheels;
+        let mut motion = sys.rail_motion;
+        if let Some(track) = sys.track.as_mut() {
+            track.rail_motion(&xt, &zeros, x[DISTANCE], &offsets, 0.0, &mut motion)?;
+            track.set_loads(&wheels, &lateral, &rails)?;
+            track.static_deflection(&mut xt)?;
+            track.rail_motion(
+                &xt,
+                &zeros,
+                x[DISTANCE],
+                &offsets,
+                0.0,
+                &mut sys.rail_motion,
+            )?;
+        }
+        x = static_equilibrium(sys)?;
+        let change = previous
+            .iter()
+            .flatten()
+            .zip(sys.static_wheel_loads.iter().flatten())
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        previous = sys.static_wheel_loads;
+        if change < 1e-9 * scale {
+            // The loads on the track are those of this equilibrium.
+            let lateral = WHEELSETS.map(|w| x[w + Y]);
+            let rails = sys.rail_lateral();
+            let wheels = sys.scratch.wheels;
+            if let Some(track) = sys.track.as_mut() {
+                track.set_loads(&wheels, &lateral, &rails)?;
+                track.static_deflection(&mut xt)?;
+            }
+            return Ok((x, xt));
+        }
+    }
+    Err(ModelError(
+        "the static equilibrium of the car on the slab track did not converge in 30 fixed-point iterations (wheel loads still changing)".into(),
+    ))
+}
+
 /// Solves the static equilibrium under gravity; returns the positions.
 fn static_equilibrium(sys: &mut System) -> Result<[f64; STATE], ModelError> {
     let mut x = [0.0; STATE];
@@ -666,12 +799,27 @@ impl Model for VehicleTrack {
             real(vars, vr::INTEGRATOR_PHI)?,
         )
         .map_err(|e| ModelError(e.to_string()))?;
+        if let Some(track) = sys.track.as_ref() {
+            let limit = track.track().max_stable_step();
+            if !(self.dt <= limit) {
+                return Err(ModelError::parameter(
+                    "integrator.dt",
+                    self.dt,
+                    &format!(
+                        "at most {limit:.4e} s, the stable step of the slab track's highest rail mode (2/omega_max; lower track.window.rail_cutoff_frequency or track.window.modes_per_support to allow a longer step)"
+                    ),
+                ));
+            }
+        }
         // The car settles on the track as it is at the start (s = 0).
         sys.update_track(0.0)?;
-        let x0 = static_equilibrium(&mut sys)?;
+        let (x_car, x_track) = static_equilibrium_on_track(&mut sys)?;
+        let n_track = x_track.len();
+        let mut x0 = x_car.to_vec();
+        x0.extend_from_slice(&x_track);
         let speed = real(vars, vr::VEHICLE_SPEED_START)?;
         let r0 = sys.p.contact_geometry.nominal_rolling_radius;
-        let mut v0 = [0.0; STATE];
+        let mut v0 = vec![0.0; STATE + n_track];
         let omega_w = speed / r0;
         for (&w, (&u, unit)) in WHEELSETS.iter().zip(UNITS.iter().zip(&sys.units)) {
             v0[w + PITCH] = omega_w;
@@ -680,7 +828,7 @@ impl Model for VehicleTrack {
         }
         v0[DISTANCE] = speed;
         let mut integ =
-            ZhaiIntegrator::new(STATE, params).map_err(|e| ModelError(e.to_string()))?;
+            ZhaiIntegrator::new(STATE + n_track, params).map_err(|e| ModelError(e.to_string()))?;
         integ
             .initialize(&mut sys, start_time, &x0, &v0)
             .map_err(|e| ModelError(e.to_string()))?;
@@ -688,7 +836,7 @@ impl Model for VehicleTrack {
         let unit = &sys.units[0];
         let mesh = unit.mesh();
         vars.set_integer(vr::MODEL_DOF_COUNT, VEHICLE_DOF as i32)?;
-        vars.set_integer(vr::MODEL_TRACK_DOF_COUNT, 0)?;
+        vars.set_integer(vr::MODEL_TRACK_DOF_COUNT, n_track as i32)?;
         vars.set_real(vr::VEHICLE_MASS, sys.total_mass)?;
         vars.set_real(vr::GEAR_RATIO, unit.ratio())?;
         vars.set_real(vr::MESH_STIFFNESS_MEAN, mesh.mean_stiffness())?;
@@ -709,8 +857,25 @@ impl Model for VehicleTrack {
         log.push(LogLine {
             category: "logEvents",
             message: format!(
-                "VehicleTrack initialized: {VEHICLE_DOF} vehicle DOFs on rigid track, dt = {} s, speed {speed} m/s, car mass {:.1} kg, static wheel loads settled",
-                self.dt, sys.total_mass
+                "VehicleTrack initialized: {VEHICLE_DOF} vehicle DOFs on {}, dt = {} s, speed {speed} m/s, car mass {:.1} kg, static wheel loads settled{}",
+                match sys.track.as_ref() {
+                    Some(t) => {
+                        let c = t.track().mode_counts();
+                        format!(
+                            "slab track ({n_track} track DOFs: {}/{}/{} vertical/lateral/torsion modes per rail, {} slabs of {} plate modes, {:.1} m window)",
+                            c.vertical,
+                            c.lateral,
+                            c.torsion,
+                            t.track().slab_count(),
+                            c.slab,
+                            t.track().window_length()
+                        )
+                    }
+                    None => "rigid track".to_string(),
+                },
+                self.dt,
+                sys.total_mass,
+                if n_track > 0 { " on the statically deflected track" } else { "" }
             ),
         });
         self.system = Some(sys);
@@ -743,6 +908,23 @@ impl Model for VehicleTrack {
                 return Err(ModelError(e.to_string()));
             }
             sys.commit_substep();
+            if let Some(track) = sys.track.as_mut() {
+                let (x, v, a, a_prev) = integ.vectors_mut();
+                let distance = x.get(DISTANCE).copied().unwrap_or(f64::NAN);
+                let centre = distance + sys.track_offsets.iter().sum::<f64>() / 4.0;
+                let (xt, vt, at, apt) = (
+                    x.get_mut(STATE..).unwrap_or(&mut []),
+                    v.get_mut(STATE..).unwrap_or(&mut []),
+                    a.get_mut(STATE..).unwrap_or(&mut []),
+                    a_prev.get_mut(STATE..).unwrap_or(&mut []),
+                );
+                if let Err(e) =
+                    track.shift_if_due(centre, distance, &sys.track_offsets, xt, vt, at, apt)
+                {
+                    sys.maxwell = MaxwellUpdate::Hold;
+                    return Err(e);
+                }
+            }
             if let Some(i) = integ.position().iter().position(|x| !x.is_finite()) {
                 sys.maxwell = MaxwellUpdate::Hold;
                 return Err(ModelError(format!(

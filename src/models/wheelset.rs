@@ -320,6 +320,9 @@ pub struct WheelReport {
     pub compression: f64,
     /// Lateral force of the constant-conicity flange spring on the wheelset [N].
     pub flange_force: f64,
+    /// Lateral position of the main patch from the wheelset centre, right > 0 [m] (where a
+    /// flexible rail takes the load: its roll moment arm).
+    pub contact_lateral_offset: f64,
 }
 
 /// Generalized forces of the rails on one wheelset.
@@ -355,6 +358,7 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
                 wheel.normal_force = normal;
                 wheel.compression = patch.compression;
                 wheel.flange_force = c.flange_force;
+                wheel.contact_lateral_offset = c.lateral_offset;
             } else {
                 wheel.second_normal_force += normal;
             }

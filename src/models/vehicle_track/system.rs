@@ -2,6 +2,7 @@
 //! integrator substep, in the order of the seed's flow chart (Fig. 5).
 
 use super::params::VehicleTrackParams;
+use super::slab::{RailMotion, SlabCoupling};
 use super::suspension::{anti_roll_moment, MaxwellDamper};
 use super::*;
 use crate::drive_unit::{self, DriveUnit, DriveUnitForces, DriveUnitReport};
@@ -174,6 +175,11 @@ pub struct System {
     pub(crate) static_mode: bool,
     /// Static vertical wheel loads P_static [N] (for the unloading ratio), from initialization.
     pub(crate) static_wheel_loads: [[f64; 2]; 4],
+    /// The flexible slab track (`track.model = slab`), None on rigid track.
+    pub(crate) track: Option<SlabCoupling>,
+    /// What each wheel sees of its rail beyond the irregularity (slab track only; set from the
+    /// track state before each force evaluation, or by the statics) [m, m/s].
+    pub(crate) rail_motion: [[RailMotion; 2]; 4],
     #[serde(skip)]
     pub(crate) scratch: Scratch,
 }
@@ -267,6 +273,8 @@ impl System {
             maxwell: MaxwellUpdate::Hold,
             static_mode: false,
             static_wheel_loads: [[0.0; 2]; 4],
+            track: None,
+            rail_motion: [[RailMotion::default(); 2]; 4],
             scratch: Scratch::default(),
         }
     }
@@ -381,8 +389,23 @@ impl System {
 
         // 4. Wheel–rail geometry: kinematics of each wheelset relative to its rails.
         let mut states = [WheelsetState::default(); 4];
+        let flexible = self.track.is_some();
         for (w, &base) in WHEELSETS.iter().enumerate() {
-            let irr = self.irregularity[w];
+            let mut irr = self.irregularity[w];
+            let mut rail_velocity = [
+                speed * self.irregularity_slope[w][2],
+                speed * self.irregularity_slope[w][3],
+            ];
+            if flexible {
+                // Slab track: the rail heads move as well (see `slab`).
+                let m = self.rail_motion[w];
+                irr[0] += m[0].vertical;
+                irr[1] += m[1].vertical;
+                irr[2] += m[0].lateral;
+                irr[3] += m[1].lateral;
+                rail_velocity[0] += m[0].lateral_velocity;
+                rail_velocity[1] += m[1].lateral_velocity;
+            }
             states[w] = WheelsetState {
                 kinematics: WheelsetKinematics {
                     forward_speed: speed,
@@ -394,10 +417,7 @@ impl System {
                     roll_rate: at(v, base + 3),
                     spin_rate: -at(v, base + 4),
                     rail_lateral_displacement: [irr[2], irr[3]],
-                    rail_lateral_velocity: [
-                        speed * self.irregularity_slope[w][2],
-                        speed * self.irregularity_slope[w][3],
-                    ],
+                    rail_lateral_velocity: rail_velocity,
                 },
                 vertical_displacement: at(x, base + 2),
                 roll: at(x, base + 3),
@@ -551,9 +571,58 @@ impl System {
         Ok(())
     }
 
-    /// Commits the trial yaw-damper forces of the last evaluation (after a successful substep).
+    /// Commits the trial yaw-damper forces of the last evaluation (after a successful substep),
+    /// and on slab track the lagged wheel–rail loads.
     pub(crate) fn commit_substep(&mut self) {
         self.yaw_damper_force = self.scratch.yaw_damper_trial;
+        if let Some(track) = self.track.as_mut() {
+            track.commit();
+        }
+    }
+
+    /// Lateral displacement of each rail head under each wheelset (irregularity plus, on slab
+    /// track, the rail's motion) [m], left then right.
+    pub(crate) fn rail_lateral(&self) -> [[f64; 2]; 4] {
+        std::array::from_fn(|w| {
+            let irr = self.irregularity[w];
+            let m = self.rail_motion[w];
+            [irr[2] + m[0].lateral, irr[3] + m[1].lateral]
+        })
+    }
+
+    /// Slab track: the car's forces at the car state (`xc`, `vc`) with the rails of the track
+    /// state (`xt`, `vt`) under the wheels, then the wheel–rail loads handed to the track. On
+    /// rigid track just the car's forces. Allocation-free.
+    pub(crate) fn coupled_forces(
+        &mut self,
+        xc: &[f64],
+        vc: &[f64],
+        xt: &[f64],
+        vt: &[f64],
+        f: &mut [f64; STATE],
+    ) -> Result<(), ModelError> {
+        let distance = xc.get(DISTANCE).copied().unwrap_or(f64::NAN);
+        let speed = vc.get(DISTANCE).copied().unwrap_or(f64::NAN);
+        if let Some(track) = self.track.as_mut() {
+            track.rail_motion(
+                xt,
+                vt,
+                distance,
+                &self.track_offsets,
+                speed,
+                &mut self.rail_motion,
+            )?;
+        }
+        self.forces(xc, vc, f);
+        if self.track.is_some() {
+            let lateral = WHEELSETS.map(|w| xc.get(w + Y).copied().unwrap_or(f64::NAN));
+            let rails = self.rail_lateral();
+            let wheels = self.scratch.wheels;
+            if let Some(track) = self.track.as_mut() {
+                track.set_loads(&wheels, &lateral, &rails)?;
+            }
+        }
+        Ok(())
     }
 
     /// The C-bracket sag of drive unit `w`: the frame's displacement minus the axle's at the
@@ -579,21 +648,39 @@ impl System {
     }
 }
 
+/// The car's and the track's parts of a composite state vector.
+pub(crate) fn split_state(s: &[f64]) -> (&[f64], &[f64]) {
+    s.split_at(STATE.min(s.len()))
+}
+
 impl SecondOrderSystem for System {
     type Error = ModelError;
 
     fn accelerations(
         &mut self,
-        _t: f64,
+        t: f64,
         x: &[f64],
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), ModelError> {
         self.update_track(x.get(DISTANCE).copied().unwrap_or(f64::NAN))?;
         let mut f = [0.0; STATE];
-        self.forces(x, v, &mut f);
-        for ((ai, fi), m) in a.iter_mut().zip(f.iter()).zip(self.masses.iter()) {
+        if self.track.is_none() {
+            self.forces(x, v, &mut f);
+            for ((ai, fi), m) in a.iter_mut().zip(f.iter()).zip(self.masses.iter()) {
+                *ai = fi / m;
+            }
+            return Ok(());
+        }
+        // Slab track: one composite state [car | track] (see `slab`).
+        let ((xc, xt), (vc, vt)) = (split_state(x), split_state(v));
+        self.coupled_forces(xc, vc, xt, vt, &mut f)?;
+        let (ac, at) = a.split_at_mut(STATE.min(a.len()));
+        for ((ai, fi), m) in ac.iter_mut().zip(f.iter()).zip(self.masses.iter()) {
             *ai = fi / m;
+        }
+        if let Some(track) = self.track.as_mut() {
+            track.accelerations(t, xt, vt, at)?;
         }
         Ok(())
     }
