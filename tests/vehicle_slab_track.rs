@@ -1,14 +1,22 @@
 //! Oracles of VehicleTrack on the flexible slab track (issue 5), driven without the FMI layer.
+//! The track library's own oracles (modal frequencies, Winkler statics, receptance, window
+//! shift of a single wheel) are in src/track/tests.rs; these check the coupling to the car.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use vtcd::fmi::model::{InstanceContext, Model};
-use vtcd::fmi::store::VariableStore;
+use vtcd::fmi::store::{Value, VariableStore};
 use vtcd::generated::vehicle_track::{vr, DESCRIPTION};
-use vtcd::models::vehicle_track::VehicleTrack;
+use vtcd::models::vehicle_track::{VehicleTrack, WHEELSET_VR_STRIDE};
+use vtcd::track::{ContactLoad, RailSide, SlabTrack, TrackParams};
 
+/// `track.model` values (TrackModel enumeration of the XML).
+const RIGID: i32 = 1;
 const SLAB: i32 = 2;
-const NONE: i32 = 1;
+/// `irregularity.source` values (IrregularitySource enumeration of the XML).
+const SMOOTH: i32 = 1;
+const SPECTRUM: i32 = 2;
+const V300: f64 = 300.0 / 3.6;
 
 struct Run {
     model: VehicleTrack,
@@ -17,9 +25,13 @@ struct Run {
 }
 
 impl Run {
+    /// An initialized instance with the XML defaults (slab track) and these settings.
+    fn new(reals: &[(u32, f64)], integers: &[(u32, i32)]) -> Run {
+        Run::try_new(reals, integers).unwrap()
+    }
+
     fn try_new(reals: &[(u32, f64)], integers: &[(u32, i32)]) -> Result<Run, String> {
         let mut vars = VariableStore::new(&DESCRIPTION);
-        vars.set_integer(vr::TRACK_MODEL, SLAB).unwrap();
         for &(r, x) in reals {
             vars.set_real(r, x).unwrap();
         }
@@ -40,6 +52,7 @@ impl Run {
             time: 0.0,
         })
     }
+
     fn step(&mut self, h: f64) {
         let mut log = Vec::new();
         self.model
@@ -47,34 +60,164 @@ impl Run {
             .unwrap();
         self.time += h;
     }
+
     fn get(&self, r: u32) -> f64 {
         self.vars.real(r).unwrap()
     }
+
+    fn origin(&self) -> f64 {
+        self.model.slab_track().unwrap().track().origin()
+    }
 }
 
+fn rms_about_mean(x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// The XML makes the slab track the default and `model.track_dof_count` reports the track's
+/// coordinates: 2 rails × (2·576 + 2·576 + 576) rail modes + 16 slabs × (30 + 2) = 6272.
 #[test]
-fn smoke() {
-    let t0 = std::time::Instant::now();
-    let mut run = Run::try_new(
-        &[(vr::VEHICLE_SPEED_START, 300.0 / 3.6)],
-        &[(vr::IRREGULARITY_SOURCE, NONE)],
-    )
-    .unwrap();
-    println!("init {:?}", t0.elapsed());
-    let t0 = std::time::Instant::now();
-    for k in 0..200 {
-        run.step(1e-3);
-        if k % 10 == 0 {
-            println!(
-                "t {:.3} P1L {:.1} w1L {:.4e} ffmax {:.1} slab {:.3e} d {:.2}",
-                run.time,
-                run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE),
-                run.get(vr::TRACK1_LEFT_RAIL_DISPLACEMENT),
-                run.get(vr::TRACK_FASTENER_FORCE_MAX),
-                run.get(vr::SLAB_ACC_Z),
-                run.get(vr::VEHICLE_DISTANCE)
-            );
-        }
+fn slab_is_the_default_and_reports_its_dofs() {
+    let vars = VariableStore::new(&DESCRIPTION);
+    assert_eq!(vars.integer(vr::TRACK_MODEL).unwrap(), SLAB);
+    let run = Run::new(&[], &[(vr::IRREGULARITY_SOURCE, SMOOTH)]);
+    let n = run.vars.integer(vr::MODEL_TRACK_DOF_COUNT).unwrap();
+    let track = run.model.slab_track().unwrap().track();
+    let c = track.mode_counts();
+    assert_eq!(n as usize, track.dof_count());
+    assert_eq!(
+        track.dof_count(),
+        2 * (2 * c.vertical + 2 * c.lateral + c.torsion) + track.slab_count() * (c.slab + 2)
+    );
+    assert_eq!(run.model.track_positions().unwrap().len(), n as usize);
+    assert_eq!(run.model.positions().unwrap().len(), 91);
+}
+
+/// Invalid track parameters are refused at initialization naming the FMU variable.
+#[test]
+fn invalid_track_parameters_name_the_variable() {
+    let err = Run::try_new(&[], &[(vr::TRACK_WINDOW_SUPPORT_COUNT, 96)])
+        .err()
+        .unwrap();
+    println!("{err}");
+    assert!(err.contains("'track.window.support_count' = 96"), "{err}");
+    // A step above the track's stable step (2/ω_max of its highest rail mode).
+    let err = Run::try_new(&[(vr::INTEGRATOR_DT, 5e-5)], &[]).err().unwrap();
+    println!("{err}");
+    assert!(err.contains("'integrator.dt' = 0.00005"), "{err}");
+}
+
+/// Static wheel loads and rail deflection of the car at rest on the slab track, with the
+/// deflection computed on a separate SlabTrack for the same loads by the library's static
+/// solver (vertical loads only) and the Winkler superposition of the eight wheels.
+struct StaticDeflection {
+    /// (model, library, Winkler) at each wheel [m].
+    wheels: Vec<(f64, f64, f64)>,
+    /// Position of each wheel within its support bay (0: on a support, 0.5: mid-span).
+    bay: Vec<f64>,
+}
+
+fn static_deflection(mortar_stiffness: Option<f64>) -> StaticDeflection {
+    let mut reals = vec![(vr::VEHICLE_SPEED_START, 0.0)];
+    if let Some(k) = mortar_stiffness {
+        reals.push((vr::TRACK_MORTAR_VERTICAL_STIFFNESS, k));
     }
-    println!("0.2 s in {:?}", t0.elapsed());
+    let run = Run::new(&reals, &[(vr::IRREGULARITY_SOURCE, SMOOTH)]);
+    let track = run.model.slab_track().unwrap().track();
+    let offsets = run.model.wheelset_track_offsets().unwrap();
+    let rails = run.model.rail_displacements();
+    let mut loads = Vec::new();
+    for (k, &d) in offsets.iter().enumerate() {
+        let o = WHEELSET_VR_STRIDE * k as u32;
+        loads.push((RailSide::Left, d, run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE + o)));
+        loads.push((RailSide::Right, d, run.get(vr::WHEELSET1_RIGHT_NORMAL_FORCE + o)));
+    }
+    let params: TrackParams = *track.params();
+    let mut reference = SlabTrack::new(&params, track.origin()).unwrap();
+    let contact: Vec<ContactLoad> = loads
+        .iter()
+        .map(|&(rail, position, p)| ContactLoad {
+            rail,
+            position,
+            vertical_force: p,
+            lateral_force: 0.0,
+            roll_moment: 0.0,
+        })
+        .collect();
+    reference.set_contact_loads(&contact).unwrap();
+    let n = reference.dof_count();
+    let (mut x, zeros) = (vec![0.0; n], vec![0.0; n]);
+    reference.static_deflection(&mut x, 1e-11, 20_000).unwrap();
+    let f = params.fastener;
+    let k = f.vertical_stiffness / f.spacing;
+    let ei = params.rail.young_modulus * params.rail.vertical_bending_inertia;
+    let beta = (k / (4.0 * ei)).powf(0.25);
+    let mut out = StaticDeflection {
+        wheels: Vec::new(),
+        bay: Vec::new(),
+    };
+    for (i, &(rail, position, _)) in loads.iter().enumerate() {
+        let lib = reference
+            .rail_at(&x, &zeros, rail, position)
+            .unwrap()
+            .vertical_displacement;
+        let winkler: f64 = loads
+            .iter()
+            .filter(|l| l.0 == rail)
+            .map(|&(_, xi, p)| {
+                let z = beta * (position - xi).abs();
+                p * beta / (2.0 * k) * (-z).exp() * (z.cos() + z.sin())
+            })
+            .sum();
+        out.wheels.push((rails[i / 2][i % 2], lib, winkler));
+        out.bay
+            .push(((position - track.origin()) / f.spacing - 0.5).rem_euclid(1.0));
+    }
+    out
+}
+
+/// Oracle: the rail deflection under the car at rest.
+/// (a) Default track: against the track library's static solution for the eight static
+/// wheel loads at their positions, computed on a separate SlabTrack (checks the coupling's
+/// contact positions, signs and loads): within 0.1 % (the coupling also applies the lateral
+/// loads and roll moments, which move w by ~0.03 %).
+/// (b) Slab held (mortar at the parameter's maximum, 1e11 N/m: every plate mode above the
+/// slab cut-off, so the pads sit on rigid slabs on stiff springs): against the Winkler beam
+/// (Hetényi 1946) on the pads smeared as k = k_pad/d, superposing the four wheels on each
+/// rail, w = Σ P_i·β/(2k)·e^(−β|x|)(cos β|x| + sin β|x|), β = (k/4EI)^(1/4). At s = 0 the
+/// wheels sit 0.40–0.60 of a bay from a support, where the bay's bending between two supports
+/// adds to the continuous oracle: the library's exact discrete-spring solution puts it at
+/// +6.6 % at mid-span for point supports (src/track/tests.rs), less for 0.15 m pads. So the
+/// model must lie in [Winkler, 1.066·Winkler].
+#[test]
+fn rail_deflection_under_the_static_car_matches_the_static_solution_and_winkler() {
+    let default = static_deflection(None);
+    let held = static_deflection(Some(1e11));
+    let mut worst_lib: f64 = 0.0;
+    for (i, &(model, lib, winkler)) in default.wheels.iter().enumerate() {
+        println!(
+            "default track, wheel {i} (bay {:.2}): model {:.4} mm, library static {:.4} mm ({:+.3} %), Winkler of the pads alone {:.4} mm",
+            default.bay[i],
+            1e3 * model,
+            1e3 * lib,
+            100.0 * (model / lib - 1.0),
+            1e3 * winkler
+        );
+        worst_lib = worst_lib.max((model / lib - 1.0).abs());
+    }
+    for (i, &(model, lib, winkler)) in held.wheels.iter().enumerate() {
+        let excess = model / winkler - 1.0;
+        println!(
+            "slab held, wheel {i} (bay {:.2}): model {:.4} mm, library static {:.4} mm, Winkler {:.4} mm ({:+.2} %)",
+            held.bay[i],
+            1e3 * model,
+            1e3 * lib,
+            1e3 * winkler,
+            100.0 * excess
+        );
+        assert!((0.0..0.066).contains(&excess), "wheel {i}: {excess}");
+        assert!((0.25..0.75).contains(&held.bay[i]));
+    }
+    assert!(worst_lib < 1e-3, "{worst_lib}");
 }

@@ -32,6 +32,11 @@ fn params() -> VehicleTrackParams {
     VehicleTrackParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap()
 }
 
+/// `track.model` = rigid (the XML's TrackModel enumeration). Every oracle in this file assumes
+/// rigid rails, so [`Run`] sets it before the setup's own integers (the XML default is slab;
+/// the slab-track oracles are in tests/vehicle_slab_track.rs).
+const RIGID: i32 = 1;
+
 /// Settings of one run before initialization.
 #[derive(Clone, Debug, Default)]
 struct Setup {
@@ -59,6 +64,7 @@ struct Run {
 impl Run {
     fn try_new(setup: &Setup) -> Result<Run, String> {
         let mut vars = VariableStore::new(&DESCRIPTION);
+        vars.set_integer(vr::TRACK_MODEL, RIGID).unwrap();
         for &(r, x) in &setup.reals {
             vars.set_real(r, x).unwrap();
         }
@@ -130,21 +136,6 @@ fn dof_count_is_90_on_rigid_track() {
     assert_eq!(run.vars.integer(vr::MODEL_TRACK_DOF_COUNT).unwrap(), 0);
 }
 
-/// "slab" is rejected at initialization with a message naming the parameter, not replaced.
-#[test]
-fn slab_track_is_rejected_with_its_name() {
-    let setup = Setup {
-        integers: vec![(vr::TRACK_MODEL, 2)],
-        ..Default::default()
-    };
-    let err = Run::try_new(&setup).err().unwrap();
-    println!("{err}");
-    assert!(
-        err.contains("track.model") && err.contains("not yet available"),
-        "{err}"
-    );
-}
-
 /// Point masses of the car at their nominal places (x forward, y right) [kg, m], from the
 /// parameter file alone: carbody, frames, wheelsets (with gear wheel), and per drive unit the
 /// motor (ahead of the axle by the centre distance, on the centre line), housing (at the gear
@@ -186,8 +177,23 @@ fn point_masses() -> Vec<(f64, f64, f64)> {
 /// contacts' load-dependent stiffness.
 #[test]
 fn static_wheel_loads_match_the_rigid_body_shares() {
+    static_wheel_loads_on(RIGID);
+}
+
+/// The same oracle on the slab track (issue 5): the car rests on the statically deflected
+/// rails, whose deflection is nearly equal under all eight wheels, so the rigid-body shares
+/// still hold within 0.5 %.
+#[test]
+fn static_wheel_loads_on_the_slab_track_match_the_rigid_body_shares() {
+    static_wheel_loads_on(2);
+}
+
+fn static_wheel_loads_on(track_model: i32) {
     let p = params();
-    let run = Run::new(&Setup::default());
+    let run = Run::new(&Setup {
+        integers: vec![(vr::TRACK_MODEL, track_model)],
+        ..Default::default()
+    });
     let masses = point_masses();
     let total: f64 = masses.iter().map(|m| m.0).sum();
     let x_cg = masses.iter().map(|m| m.0 * m.1).sum::<f64>() / total;

@@ -245,8 +245,10 @@ VT_HOLD = 3.0  # s at 200 km/h: the resistance step at t = 0 decays (e^(−6)) b
 def vehicle_track_ramp(vehicle_track_fmu):
     logger = CapturingLogger()
     controller = TractionController(ControllerParameters(mass_per_motor=VT_MASS_PER_MOTOR), motors=4)
+    # Rigid track (track.model = 1): the ~17 s of this ramp on the slab track would cost minutes,
+    # and the speed loop's closed-form oracle does not depend on the track's flexibility.
     sim = CoSimulation(vehicle_track_fmu, controller, start_speed=V200, step=VT_STEP,
-                       callbacks=logger.callbacks)
+                       parameters={"track.model": 1}, callbacks=logger.callbacks)
     stop = VT_HOLD + (V300 - V200) / VT_RAMP + 3.0
     history = sim.run(stop, ramp(V200, V300, VT_RAMP, hold=VT_HOLD))
     assert logger.errors() == []

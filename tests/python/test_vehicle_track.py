@@ -1,6 +1,7 @@
-"""The shipped VehicleTrack FMU through fmpy: validation, 1 s at 300 km/h on irregular track,
-FMU state (restore and serialize into a fresh instance), two instances in one process, and
-error reporting."""
+"""The shipped VehicleTrack FMU through fmpy on rigid track (track.model = rigid, set
+explicitly: the XML default is the slab track, tested in test_slab_track.py): validation, 1 s
+at 300 km/h on irregular track, FMU state (restore and serialize into a fresh instance), two
+instances in one process, and error reporting."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ SPEED_300_KMH = 300.0 / 3.6  # m/s
 TORQUE = 2000.0  # N m per motor: a moderate traction torque (max in the XML is 2e4)
 SPECTRUM = 2  # irregularity.source = spectrum (IrregularitySource enumeration of the XML)
 MOTORS = [f"motor{k}.torque" for k in range(1, 5)]
+RIGID = 1  # track.model = rigid (TrackModel enumeration of the XML)
 
 
 @pytest.fixture(scope="session")
@@ -32,6 +34,7 @@ def start(u: Unpacked, logger: CapturingLogger, name="vt", irregular=True):
     """An initialized instance at 300 km/h with TORQUE on every motor (spectrum track)."""
     s = u.slave(name)
     s.instantiate(callbacks=logger.callbacks)
+    s.setInteger([u.vr["track.model"]], [RIGID])
     if irregular:
         s.setInteger([u.vr["irregularity.source"]], [SPECTRUM])
     s.setReal([u.vr[m] for m in MOTORS], [TORQUE] * 4)
@@ -54,7 +57,8 @@ def test_one_second_at_300_km_h_on_irregular_track_keeps_every_output_finite(
     speed is held; the wheel loads vibrate (the track is irregular)."""
     names = outputs(vehicle_track)
     start_values = {m: TORQUE for m in MOTORS}
-    start_values.update({"vehicle.speed_start": SPEED_300_KMH, "irregularity.source": SPECTRUM})
+    start_values.update({"vehicle.speed_start": SPEED_300_KMH, "irregularity.source": SPECTRUM,
+                         "track.model": RIGID})
     result = simulate_fmu(
         vehicle_track_fmu,
         fmi_type="CoSimulation",
