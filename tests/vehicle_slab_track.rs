@@ -103,7 +103,9 @@ fn invalid_track_parameters_name_the_variable() {
     println!("{err}");
     assert!(err.contains("'track.window.support_count' = 96"), "{err}");
     // A step above the track's stable step (2/ω_max of its highest rail mode).
-    let err = Run::try_new(&[(vr::INTEGRATOR_DT, 5e-5)], &[]).err().unwrap();
+    let err = Run::try_new(&[(vr::INTEGRATOR_DT, 5e-5)], &[])
+        .err()
+        .unwrap();
     println!("{err}");
     assert!(err.contains("'integrator.dt' = 0.00005"), "{err}");
 }
@@ -130,8 +132,16 @@ fn static_deflection(mortar_stiffness: Option<f64>) -> StaticDeflection {
     let mut loads = Vec::new();
     for (k, &d) in offsets.iter().enumerate() {
         let o = WHEELSET_VR_STRIDE * k as u32;
-        loads.push((RailSide::Left, d, run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE + o)));
-        loads.push((RailSide::Right, d, run.get(vr::WHEELSET1_RIGHT_NORMAL_FORCE + o)));
+        loads.push((
+            RailSide::Left,
+            d,
+            run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE + o),
+        ));
+        loads.push((
+            RailSide::Right,
+            d,
+            run.get(vr::WHEELSET1_RIGHT_NORMAL_FORCE + o),
+        ));
     }
     let params: TrackParams = *track.params();
     let mut reference = SlabTrack::new(&params, track.origin()).unwrap();
@@ -220,4 +230,196 @@ fn rail_deflection_under_the_static_car_matches_the_static_solution_and_winkler(
         assert!((0.25..0.75).contains(&held.bay[i]));
     }
     assert!(worst_lib < 1e-3, "{worst_lib}");
+}
+
+/// Runs `steps` communication steps of `h` and records wheelset 1's left normal force and
+/// the window origin after each.
+fn record(run: &mut Run, steps: usize, h: f64) -> (Vec<f64>, Vec<f64>) {
+    let (mut force, mut origin) = (Vec::new(), Vec::new());
+    for _ in 0..steps {
+        run.step(h);
+        force.push(run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE));
+        origin.push(run.model.slab_track().map_or(0.0, |t| t.track().origin()));
+    }
+    (force, origin)
+}
+
+/// Oracle: a second window. On smooth track at 300 km/h the 80.5 m window (128 supports)
+/// moves one slab pitch at t = 30 and 90 ms; a 161 m window (256 supports, twice the modes)
+/// sees the same physical track, and its shifts re-project a different modal basis. A shift
+/// that disturbed the wheel (a spurious impact) would show as (a) a difference between the two
+/// force histories, and (b) a step in the force across the shift. Measured: |ΔF| between the
+/// windows stays below 10 N (the support-passing oscillation is ±1.1 kN), and no force
+/// increment across a shift exceeds the largest increment elsewhere. Printed: mean and RMS of
+/// the force over the slab-passing period between the two shifts in both windows.
+#[test]
+fn window_shift_leaves_the_wheel_rail_force_unchanged_on_smooth_track() {
+    let h = 1e-4;
+    let steps = 1000;
+    let smooth = [(vr::IRREGULARITY_SOURCE, SMOOTH)];
+    let mut a = Run::new(&[(vr::VEHICLE_SPEED_START, V300)], &smooth);
+    let (fa, origin) = record(&mut a, steps, h);
+    let mut b = Run::new(
+        &[(vr::VEHICLE_SPEED_START, V300)],
+        &[smooth[0], (vr::TRACK_WINDOW_SUPPORT_COUNT, 256)],
+    );
+    let (fb, _) = record(&mut b, steps, h);
+    let shifts: Vec<usize> = (1..steps).filter(|&i| origin[i] != origin[i - 1]).collect();
+    println!(
+        "window shifts after steps {shifts:?} (t = {:?} s)",
+        shifts
+            .iter()
+            .map(|&i| (i + 1) as f64 * h)
+            .collect::<Vec<_>>()
+    );
+    assert_eq!(shifts.len(), 2);
+    let difference = fa
+        .iter()
+        .zip(&fb)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    let increment = |i: usize| (fa[i] - fa[i - 1]).abs();
+    let elsewhere = (1..steps)
+        .filter(|i| !shifts.contains(i))
+        .map(increment)
+        .fold(0.0, f64::max);
+    let at_shifts = shifts.iter().map(|&i| increment(i)).fold(0.0, f64::max);
+    // Between the two shifts lies exactly one slab-passing period: its statistics in both
+    // windows.
+    let (s1, s2) = (shifts[0], shifts[1]);
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+    let (ma, mb) = (mean(&fa[s1..s2]), mean(&fb[s1..s2]));
+    let (ra, rb) = (rms_about_mean(&fa[s1..s2]), rms_about_mean(&fb[s1..s2]));
+    println!(
+        "max |F(80 m window) - F(161 m window)| = {difference:.2} N; force increment per 0.1 ms: across a shift {at_shifts:.1} N, elsewhere up to {elsewhere:.1} N"
+    );
+    println!(
+        "between the shifts (one slab pitch): mean {ma:.2} / {mb:.2} N, RMS {ra:.2} / {rb:.2} N (80 m / 161 m window)"
+    );
+    assert!(difference < 10.0, "{difference}");
+    assert!(at_shifts <= elsewhere, "{at_shifts} vs {elsewhere}");
+}
+
+/// Oracle: the static equilibrium includes the track's deflection, so the car starting on
+/// smooth track is at rest on it. At 1 m/s (the moving load is quasi-static) the wheel load's
+/// largest excursion from its static value over 20 ms on the slab track must not exceed the
+/// rigid-track run's (whose start is the existing statics' own oracle) by more than 10 N (a
+/// start on the undeflected rails would drop the car by 0.77 mm onto them: an oscillation of
+/// tens of kN).
+#[test]
+fn smooth_track_start_has_no_transient_from_the_track() {
+    let h = 1e-4;
+    let excursion = |track_model: i32| {
+        let mut run = Run::new(
+            &[(vr::VEHICLE_SPEED_START, 1.0)],
+            &[
+                (vr::IRREGULARITY_SOURCE, SMOOTH),
+                (vr::TRACK_MODEL, track_model),
+            ],
+        );
+        let p0 = run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE);
+        let (f, _) = record(&mut run, 200, h);
+        f.iter().map(|x| (x - p0).abs()).fold(0.0, f64::max)
+    };
+    let (slab, rigid) = (excursion(SLAB), excursion(RIGID));
+    println!(
+        "largest wheel-load excursion over 20 ms at 1 m/s: slab {slab:.2} N, rigid {rigid:.2} N"
+    );
+    assert!(slab <= rigid + 10.0, "slab {slab} vs rigid {rigid}");
+}
+
+/// RMS about the mean of wheelset 1's left normal force and of gearbox 1's bearing-1 radial
+/// force over `settle`..`steps` steps of 1e-4 s at 300 km/h on the FMU's generated
+/// irregularity, 2 kN·m per motor.
+fn irregular_rms(reals: &[(u32, f64)], steps: usize, settle: usize) -> (f64, f64) {
+    let mut r = vec![(vr::VEHICLE_SPEED_START, V300)];
+    r.extend_from_slice(reals);
+    let mut run = Run::new(&r, &[(vr::IRREGULARITY_SOURCE, SPECTRUM)]);
+    for m in [
+        vr::MOTOR1_TORQUE,
+        vr::MOTOR2_TORQUE,
+        vr::MOTOR3_TORQUE,
+        vr::MOTOR4_TORQUE,
+    ] {
+        run.vars.set_real(m, 2000.0).unwrap();
+    }
+    let (mut wheel, mut bearing) = (Vec::new(), Vec::new());
+    for k in 0..steps {
+        run.step(1e-4);
+        if k >= settle {
+            wheel.push(run.get(vr::WHEELSET1_LEFT_NORMAL_FORCE));
+            bearing.push(run.get(vr::GEARBOX1_BEARING1_FORCE_RADIAL));
+        }
+    }
+    (rms_about_mean(&wheel), rms_about_mean(&bearing))
+}
+
+/// Oracle: modal truncation (issue 5). Raising the rail cut-off frequency by 50 % (2 → 3 kHz)
+/// and the modes-per-support floor by 50 % (4.5 → 6.75, i.e. 576 → 864 modes per rail field)
+/// changes the RMS wheel–rail force and the RMS bearing-1 force at 300 km/h on the irregular
+/// track by under 2 %. Both runs use Δt = 8e-6 s (within the finer track's stable step) over
+/// 0.2 s after 0.05 s settling.
+#[test]
+fn raising_the_rail_cut_off_by_half_changes_rms_forces_by_under_two_percent() {
+    let dt = [(vr::INTEGRATOR_DT, 8e-6)];
+    let (steps, settle) = (2500, 500);
+    let base = irregular_rms(&dt, steps, settle);
+    let raised = irregular_rms(
+        &[
+            dt[0],
+            (vr::TRACK_WINDOW_RAIL_CUTOFF_FREQUENCY, 3000.0),
+            (vr::TRACK_WINDOW_MODES_PER_SUPPORT, 6.75),
+        ],
+        steps,
+        settle,
+    );
+    let change = (raised.0 / base.0 - 1.0, raised.1 / base.1 - 1.0);
+    println!(
+        "RMS wheel-rail force {:.1} N -> {:.1} N ({:+.2} %); RMS bearing-1 force {:.1} N -> {:.1} N ({:+.2} %)",
+        base.0, raised.0, 100.0 * change.0, base.1, raised.1, 100.0 * change.1
+    );
+    assert!(change.0.abs() < 0.02, "wheel-rail {}", change.0);
+    assert!(change.1.abs() < 0.02, "bearing 1 {}", change.1);
+}
+
+/// Oracle: determinism. The model serialized (the FMU state's CBOR payload) at t = 20 ms on
+/// the irregular slab track and read back into a new instance continues bit-identically to
+/// the original over the next 40 ms, across the first window shift (30 ms): the track's
+/// coordinates travel in the integrator's state, the window origin and lagged contact loads
+/// with the coupling, which rebuilds its SlabTrack from its parameters.
+#[test]
+fn serialized_state_continues_bit_identically_across_a_window_shift() {
+    let mut run = Run::new(
+        &[(vr::VEHICLE_SPEED_START, V300)],
+        &[(vr::IRREGULARITY_SOURCE, SPECTRUM)],
+    );
+    for _ in 0..20 {
+        run.step(1e-3);
+    }
+    let bytes = vtcd::fmi::state_bytes::to_payload(&run.model).unwrap();
+    let vars = run.vars.clone();
+    let origin = run.origin();
+    let outputs = |run: &mut Run| {
+        let mut all = Vec::new();
+        for _ in 0..40 {
+            run.step(1e-3);
+            for (_, value) in run.vars.iter() {
+                if let Value::Real(x) = value {
+                    all.push(x.to_bits());
+                }
+            }
+        }
+        all
+    };
+    let first = outputs(&mut run);
+    assert_ne!(run.origin(), origin, "the window must have moved");
+    let model: VehicleTrack = vtcd::fmi::state_bytes::from_payload(&bytes).unwrap();
+    let mut again = Run {
+        model,
+        vars,
+        time: 0.02,
+    };
+    assert_eq!(again.origin(), origin);
+    let second = outputs(&mut again);
+    assert_eq!(first, second);
 }

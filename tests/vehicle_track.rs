@@ -771,7 +771,21 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 /// seed's flow chart, inputs read, outputs written) at 300 km/h under torque allocate nothing.
 #[test]
 fn stepping_allocates_nothing() {
-    let mut run = Run::new(&Setup::default());
+    stepping_allocates_nothing_on(RIGID, 10);
+}
+
+/// The same on the slab track (track.model = slab) over 40 ms at 300 km/h, which crosses the
+/// first window shift (due after half a slab pitch, 2.5 m, 30 ms).
+#[test]
+fn stepping_on_the_slab_track_allocates_nothing_across_a_window_shift() {
+    stepping_allocates_nothing_on(2, 40);
+}
+
+fn stepping_allocates_nothing_on(track_model: i32, steps: usize) {
+    let mut run = Run::new(&Setup {
+        integers: vec![(vr::TRACK_MODEL, track_model)],
+        ..Setup::at(300.0 / 3.6)
+    });
     run.step(1e-3, 1000.0);
     run.time = 1e-3;
     let mut log = Vec::with_capacity(16);
@@ -782,14 +796,17 @@ fn stepping_allocates_nothing() {
     assert_eq!(ALLOCATIONS.with(|n| n.replace(0)), 1);
     drop(probe);
     COUNTING.with(|c| c.set(true));
-    for k in 1..11 {
+    let origin = run.model.slab_track().map(|t| t.track().origin());
+    for k in 1..=steps {
         run.model
             .do_step(&mut run.vars, k as f64 * 1e-3, 1e-3, &mut log)
             .unwrap();
     }
     COUNTING.with(|c| c.set(false));
     let n = ALLOCATIONS.with(|n| n.get());
-    println!("allocations during 1000 substeps: {n}");
+    println!("allocations during {} substeps: {n}", 100 * steps);
+    let moved = run.model.slab_track().map(|t| t.track().origin()) != origin;
+    assert_eq!(moved, track_model == 2, "the window moved: {moved}");
     assert_eq!(n, 0);
 }
 

@@ -29,18 +29,25 @@
 //! lateral −Q, and the moment about the rail's axis r_y·P + h·(−Q), consistent with those
 //! kinematics (virtual work). The longitudinal creep force has no rail coordinate to act on.
 //!
-//! # Residual flexibility of the truncated modes (in series with the contact)
+//! # Residual flexibility of the truncated modes: not added (decision)
 //!
 //! The modal rail leaves out the static flexibility of the modes above the truncation,
-//! R = [`SlabTrack::residual_flexibility`] (≈ 4e-11 m/N vertically for the defaults, 5 % of the
-//! Hertz contact's compliance at 70 kN): the truncated Timoshenko point flexibility converges
-//! only as 1/K. It is added in series with the contact: the rail under the wheel is displaced by
-//! R·F more, F the load of the previous accepted substep (vertical, lateral and roll alike).
-//! Lagging F by one substep keeps the Hertz law explicit; the fixed point is the exact series
-//! spring and the lag's error is R·k_H·Ḟ·Δt (k_H·R ≈ 0.05: about 30 N for a 10 kN, 1 kHz force
-//! oscillation at Δt = 1e-5 s), far below what the truncation itself would leave. The static
-//! equilibrium uses the same rule at its fixed point. The lagged loads (and the lagged
-//! contact arms r_y) are part of the FMU state.
+//! R = [`SlabTrack::residual_flexibility`]: 4.5e-11 m/N vertically for the defaults, about 5 %
+//! of the Hertz contact's compliance at 70 kN (lateral 5.2e-11 m/N, torsion 7.2e-8 rad/(N·m)).
+//! It is not put in series with the contact, for two measured reasons:
+//! - it does not matter at the default truncation: raising the rail cut-off and the
+//!   modes-per-support floor by 50 % changes the RMS wheel–rail and bearing-1 forces at
+//!   300 km/h by 0.00 % and 0.05 % (test `raising_the_rail_cut_off_by_half_…`), so the
+//!   default mode count (4.5 per support) already resolves the contact's local rail flexibility;
+//! - the explicit way to add it (the rail displaced by R·F of the previous substep, keeping
+//!   the Hertz law explicit) was tried: vertically it left a period-2 (Nyquist) oscillation of
+//!   ±30 N in the wheel load at Δt = 1e-5 s on a car at rest, and with the lateral and torsion
+//!   residuals ±270 N; the correct form is an implicit series solve inside the contact law
+//!   (δ = G·P^(2/3) + R·P per patch), left for a change of `models::wheelset`.
+//!
+//! The contact arms r_y used in the vertical kinematics are those of the last accepted substep
+//! (a slowly varying geometric quantity; the loads use the current ones) and are part of the
+//! FMU state.
 //!
 //! # Moving window
 //!
@@ -130,7 +137,7 @@ pub struct SlabCoupling {
     /// Loads of the current evaluation (the trial).
     loads: [ContactLoad; CONTACTS],
     arm: [f64; CONTACTS],
-    /// Loads and arms of the last accepted substep (lagged in the series flexibility).
+    /// Loads and arms of the last accepted substep (the arms enter the next kinematics).
     committed: [ContactLoad; CONTACTS],
     committed_arm: [f64; CONTACTS],
     /// Largest |vertical pad force| of the last accepted substep [N].
@@ -187,7 +194,8 @@ impl SlabCoupling {
         self.track.dof_count()
     }
 
-    /// The residual flexibility in series with each contact.
+    /// The residual flexibility of the truncated rail modes at a point (reported, not applied:
+    /// see the module documentation).
     pub fn residual_flexibility(&self) -> ResidualFlexibility {
         self.residual
     }
@@ -210,8 +218,8 @@ impl SlabCoupling {
     }
 
     /// Evaluates the rails at the contacts for track positions `x`, velocities `v` and fills
-    /// `motion` (per wheelset, left then right) with what each wheel sees, including the
-    /// series residual flexibility under the committed loads. `speed` V [m/s]. No allocation.
+    /// `motion` (per wheelset, left then right) with what each wheel sees (the roll's share at
+    /// the contact with the committed arms r_y). `speed` V [m/s]. No allocation.
     pub fn rail_motion(
         &mut self,
         x: &[f64],
@@ -225,20 +233,13 @@ impl SlabCoupling {
         self.track
             .evaluate_contacts(x, v, &self.points, &mut self.rail)
             .map_err(track_error)?;
-        let (h, r) = (self.head_height, self.residual);
-        for (i, (rail, (load, arm))) in self
-            .rail
-            .iter()
-            .zip(self.committed.iter().zip(&self.committed_arm))
-            .enumerate()
-        {
-            let roll = rail.roll_angle + r.torsion * load.roll_moment;
+        let h = self.head_height;
+        for (i, (rail, arm)) in self.rail.iter().zip(&self.committed_arm).enumerate() {
+            let roll = rail.roll_angle;
             if let Some(m) = motion.get_mut(i / 2).and_then(|w| w.get_mut(i % 2)) {
                 *m = RailMotion {
-                    vertical: rail.vertical_displacement
-                        + r.vertical * load.vertical_force
-                        + arm * roll,
-                    lateral: rail.lateral_displacement + r.lateral * load.lateral_force + h * roll,
+                    vertical: rail.vertical_displacement + arm * roll,
+                    lateral: rail.lateral_displacement + h * roll,
                     lateral_velocity: rail.lateral_velocity
                         + h * rail.roll_rate
                         + speed * rail.lateral_slope,
