@@ -801,7 +801,7 @@ impl Model for VehicleTrack {
         .map_err(|e| ModelError(e.to_string()))?;
         if let Some(track) = sys.track.as_ref() {
             let limit = track.track().max_stable_step();
-            if !(self.dt <= limit) {
+            if self.dt.is_nan() || self.dt > limit {
                 return Err(ModelError::parameter(
                     "integrator.dt",
                     self.dt,
@@ -832,6 +832,10 @@ impl Model for VehicleTrack {
         integ
             .initialize(&mut sys, start_time, &x0, &v0)
             .map_err(|e| ModelError(e.to_string()))?;
+        if let Some(track) = sys.track.as_mut() {
+            // The initial evaluation's loads and pad forces are those of the accepted state.
+            track.commit();
+        }
 
         let unit = &sys.units[0];
         let mesh = unit.mesh();

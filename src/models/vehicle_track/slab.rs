@@ -353,7 +353,18 @@ pub const LEADING: usize = 0;
 impl TryFrom<SlabSnapshot> for SlabCoupling {
     type Error = String;
     fn try_from(s: SlabSnapshot) -> Result<Self, String> {
-        let track = SlabTrack::new(&s.params, s.origin).map_err(|e| e.to_string())?;
+        let mut track = SlabTrack::new(&s.params, s.origin).map_err(|e| e.to_string())?;
+        // SlabTrack bounds its contact loads by its load vector's capacity, which a clone
+        // (fmi2SetFMUstate copies the deserialized model) cuts to the length: store the eight
+        // loads now so that every clone keeps room for them (they are replaced every substep).
+        if s.committed
+            .iter()
+            .all(|l| (s.origin..=s.origin + track.window_length()).contains(&l.position))
+        {
+            track
+                .set_contact_loads(&s.committed)
+                .map_err(|e| e.to_string())?;
+        }
         let mut c = SlabCoupling::with_track(track);
         c.committed = s.committed;
         c.committed_arm = s.committed_arm;
