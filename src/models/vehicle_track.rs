@@ -1,5 +1,18 @@
-//! The VehicleTrack FMU: the CRH380A-type motor car of the seed paper (90 DOFs) on a rigid,
-//! irregular track, each of its four wheelsets carrying the drive unit GearBearing is built of.
+//! The VehicleTrack FMU: the CRH380A-type motor car of the seed paper (90 DOFs) on the flexible
+//! slab track (`track.model = slab`, the default) or a rigid irregular track (`rigid`), each of
+//! its four wheelsets carrying the drive unit GearBearing is built of.
+//!
+//! # Track model (`track.model`)
+//! `slab`: [`crate::track::SlabTrack`] (two modal Timoshenko CHN60 rails, discrete pads, CRTS
+//! slabs on CA mortar) in a window of `track.window.support_count` supports centred on the car,
+//! moved one slab pitch ahead after an accepted substep once the car's centre is half a pitch
+//! past the window centre. Car and track are one composite Zhai state `[car | track]`; the
+//! coupling per substep, the contact kinematics, the loads on the rails and why the truncated
+//! modes' residual flexibility is not added are documented in [`slab`]. The statics include the
+//! track's static deflection under the wheel loads (a fixed point with the car's equilibrium).
+//! `model.track_dof_count` reports the track's coordinates; `trackK.left/right.rail_displacement`
+//! (wheelset K's contacts), `track.fastener_force_max` and `slab.acc_z` (under wheelset 1) are
+//! its outputs, 0 on rigid track. `rigid`: the rails carry only the irregularity.
 //!
 //! # Coordinates (90 vehicle DOFs and the reference frame)
 //! | index | body | coordinates |
@@ -12,7 +25,8 @@
 //!
 //! Railway axes (MODEL.md §1): X forward, Y right, Z down; roll φ about X, pitch β about Y,
 //! yaw ψ about Z; body coordinates are displacements of the centre of mass from its nominal
-//! place in a frame moving with s(t). The track is rigid: `model.track_dof_count` = 0.
+//! place in a frame moving with s(t). On slab track the track's coordinates follow index 90
+//! in the integrator's state.
 //!
 //! # Layout (CRH380A type)
 //! Bogie centres at ±8.75 m (bogie 1 leads), wheelsets at ±1.25 m from their bogie centre
