@@ -33,6 +33,11 @@ fn params() -> VehicleTrackParams {
     VehicleTrackParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap()
 }
 
+/// `track.model` = rigid (the XML's TrackModel enumeration). Every oracle in this file assumes
+/// rigid rails, so [`Run`] sets it before the setup's own integers (the XML default is slab;
+/// the slab-track oracles are in tests/vehicle_slab_track.rs).
+const RIGID: i32 = 1;
+
 /// Settings of one run before initialization.
 #[derive(Clone, Debug, Default)]
 struct Setup {
@@ -60,6 +65,7 @@ struct Run {
 impl Run {
     fn try_new(setup: &Setup) -> Result<Run, String> {
         let mut vars = VariableStore::new(&DESCRIPTION);
+        vars.set_integer(vr::TRACK_MODEL, RIGID).unwrap();
         for &(r, x) in &setup.reals {
             vars.set_real(r, x).unwrap();
         }
@@ -131,21 +137,6 @@ fn dof_count_is_90_on_rigid_track() {
     assert_eq!(run.vars.integer(vr::MODEL_TRACK_DOF_COUNT).unwrap(), 0);
 }
 
-/// "slab" is rejected at initialization with a message naming the parameter, not replaced.
-#[test]
-fn slab_track_is_rejected_with_its_name() {
-    let setup = Setup {
-        integers: vec![(vr::TRACK_MODEL, 2)],
-        ..Default::default()
-    };
-    let err = Run::try_new(&setup).err().unwrap();
-    println!("{err}");
-    assert!(
-        err.contains("track.model") && err.contains("not yet available"),
-        "{err}"
-    );
-}
-
 /// Point masses of the car at their nominal places (x forward, y right) [kg, m], from the
 /// parameter file alone: carbody, frames, wheelsets (with gear wheel), and per drive unit the
 /// motor (ahead of the axle by the centre distance, on the centre line), housing (at the gear
@@ -187,8 +178,23 @@ fn point_masses() -> Vec<(f64, f64, f64)> {
 /// contacts' load-dependent stiffness.
 #[test]
 fn static_wheel_loads_match_the_rigid_body_shares() {
+    static_wheel_loads_on(RIGID);
+}
+
+/// The same oracle on the slab track (issue 5): the car rests on the statically deflected
+/// rails, whose deflection is nearly equal under all eight wheels, so the rigid-body shares
+/// still hold within 0.5 %.
+#[test]
+fn static_wheel_loads_on_the_slab_track_match_the_rigid_body_shares() {
+    static_wheel_loads_on(2);
+}
+
+fn static_wheel_loads_on(track_model: i32) {
     let p = params();
-    let run = Run::new(&Setup::default());
+    let run = Run::new(&Setup {
+        integers: vec![(vr::TRACK_MODEL, track_model)],
+        ..Default::default()
+    });
     let masses = point_masses();
     let total: f64 = masses.iter().map(|m| m.0).sum();
     let x_cg = masses.iter().map(|m| m.0 * m.1).sum::<f64>() / total;
@@ -860,7 +866,21 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 /// seed's flow chart, inputs read, outputs written) at 300 km/h under torque allocate nothing.
 #[test]
 fn stepping_allocates_nothing() {
-    let mut run = Run::new(&Setup::default());
+    stepping_allocates_nothing_on(RIGID, 10);
+}
+
+/// The same on the slab track (track.model = slab) over 40 ms at 300 km/h, which crosses the
+/// first window shift (due after half a slab pitch, 2.5 m, 30 ms).
+#[test]
+fn stepping_on_the_slab_track_allocates_nothing_across_a_window_shift() {
+    stepping_allocates_nothing_on(2, 40);
+}
+
+fn stepping_allocates_nothing_on(track_model: i32, steps: usize) {
+    let mut run = Run::new(&Setup {
+        integers: vec![(vr::TRACK_MODEL, track_model)],
+        ..Setup::at(300.0 / 3.6)
+    });
     run.step(1e-3, 1000.0);
     run.time = 1e-3;
     let mut log = Vec::with_capacity(16);
@@ -871,14 +891,17 @@ fn stepping_allocates_nothing() {
     assert_eq!(ALLOCATIONS.with(|n| n.replace(0)), 1);
     drop(probe);
     COUNTING.with(|c| c.set(true));
-    for k in 1..11 {
+    let origin = run.model.slab_track().map(|t| t.track().origin());
+    for k in 1..=steps {
         run.model
             .do_step(&mut run.vars, k as f64 * 1e-3, 1e-3, &mut log)
             .unwrap();
     }
     COUNTING.with(|c| c.set(false));
     let n = ALLOCATIONS.with(|n| n.get());
-    println!("allocations during 1000 substeps: {n}");
+    println!("allocations during {} substeps: {n}", 100 * steps);
+    let moved = run.model.slab_track().map(|t| t.track().origin()) != origin;
+    assert_eq!(moved, track_model == 2, "the window moved: {moved}");
     assert_eq!(n, 0);
 }
 
