@@ -45,14 +45,14 @@ impl Complex {
 #[derive(Clone, Debug)]
 pub struct SineTransform {
     n: usize,
-    /// e^{−2πi·m/N}, m = 0..N/2 (FFT twiddles).
-    fft_twiddle: Vec<Complex>,
-    /// Bit-reversed index of every position.
-    bit_reverse: Vec<usize>,
+    /// Twiddles of every radix-2 stage of half-length h ≥ 4, stage after stage: e^{−iπ·m/h},
+    /// m = 0..h (contiguous per stage, so the butterfly loops need no strided gather).
+    stage_twiddle: Vec<Complex>,
+    /// The index pairs (i, j), i < j, that the bit-reversal permutation swaps.
+    swaps: Vec<(usize, usize)>,
     /// e^{−iπ·m/(2N)}, m = 0..N (Makhoul's quarter-wave twiddles).
     quarter: Vec<Complex>,
     work: Vec<Complex>,
-    spectrum: Vec<Complex>,
 }
 
 impl SineTransform {
@@ -65,15 +65,19 @@ impl SineTransform {
                 expected: "a power of two >= 2 (radix-2 sine transform)",
             });
         }
-        let fft_twiddle = (0..n / 2)
-            .map(|m| {
-                let phase = -2.0 * PI * m as f64 / n as f64;
+        let mut stage_twiddle = Vec::with_capacity(n);
+        let mut half = 4;
+        while half < n {
+            stage_twiddle.extend((0..half).map(|m| {
+                let phase = -PI * m as f64 / half as f64;
                 Complex::new(phase.cos(), phase.sin())
-            })
-            .collect();
+            }));
+            half *= 2;
+        }
         let bits = n.trailing_zeros();
-        let bit_reverse = (0..n)
-            .map(|i| i.reverse_bits() >> (usize::BITS - bits))
+        let swaps = (0..n)
+            .map(|i| (i, i.reverse_bits() >> (usize::BITS - bits)))
+            .filter(|(i, j)| i < j)
             .collect();
         let quarter = (0..=n)
             .map(|m| {
@@ -83,11 +87,10 @@ impl SineTransform {
             .collect();
         Ok(Self {
             n,
-            fft_twiddle,
-            bit_reverse,
+            stage_twiddle,
+            swaps,
             quarter,
             work: vec![Complex::default(); n],
-            spectrum: vec![Complex::default(); n],
         })
     }
 
@@ -102,34 +105,52 @@ impl SineTransform {
     }
 
     /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N}, unscaled).
-    fn fft(work: &mut [Complex], twiddle: &[Complex], bit_reverse: &[usize], inverse: bool) {
+    /// The first two stages (twiddles 1 and ∓i) are written out; the others run over contiguous
+    /// per-stage twiddles, with split slices instead of indexed access.
+    fn fft(work: &mut [Complex], stage_twiddle: &[Complex], swaps: &[(usize, usize)], inverse: bool) {
         let n = work.len();
-        for (i, &j) in bit_reverse.iter().enumerate() {
-            if i < j {
-                work.swap(i, j);
+        for &(i, j) in swaps {
+            work.swap(i, j);
+        }
+        // Stage half = 1: (a, b) → (a + b, a − b).
+        for pair in work.chunks_exact_mut(2) {
+            if let [a, b] = pair {
+                let (x, y) = (*a, *b);
+                *a = x.add(y);
+                *b = x.sub(y);
             }
         }
-        let mut half = 1;
+        if n < 4 {
+            return;
+        }
+        // Stage half = 2: twiddles 1 and ∓i (forward −i).
+        let sign = if inverse { -1.0 } else { 1.0 };
+        for quad in work.chunks_exact_mut(4) {
+            if let [a0, a1, b0, b1] = quad {
+                let (x0, x1, y0, y1) = (*a0, *a1, *b0, *b1);
+                // t1 = ∓i·y1: forward (−i)(re + i·im) = (im, −re).
+                let t1 = Complex::new(sign * y1.im, -sign * y1.re);
+                *a0 = x0.add(y0);
+                *b0 = x0.sub(y0);
+                *a1 = x1.add(t1);
+                *b1 = x1.sub(t1);
+            }
+        }
+        let mut half = 4;
+        let mut offset = 0;
         while half < n {
-            let stride = n / (2 * half);
-            for start in (0..n).step_by(2 * half) {
-                for m in 0..half {
-                    let mut w = twiddle.get(m * stride).copied().unwrap_or_default();
-                    if inverse {
-                        w = w.conj();
-                    }
-                    let (i, j) = (start + m, start + m + half);
-                    if let (Some(&a), Some(&b)) = (work.get(i), work.get(j)) {
-                        let t = w.mul(b);
-                        if let Some(x) = work.get_mut(i) {
-                            *x = a.add(t);
-                        }
-                        if let Some(x) = work.get_mut(j) {
-                            *x = a.sub(t);
-                        }
-                    }
+            let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
+            for block in work.chunks_exact_mut(2 * half) {
+                let (lo, hi) = block.split_at_mut(half);
+                for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(twiddle) {
+                    let w = Complex::new(w.re, sign * w.im);
+                    let t = w.mul(*b);
+                    let x = *a;
+                    *a = x.add(t);
+                    *b = x.sub(t);
                 }
             }
+            offset += half;
             half *= 2;
         }
     }
@@ -156,42 +177,35 @@ impl SineTransform {
         self.check([xa.len(), xb.len(), out_a.len(), out_b.len()])?;
         let n = self.n;
         // y_j = (−1)^j·x_j, Makhoul order: v_p = y_{2p}, v_{N−1−p} = y_{2p+1}.
-        for p in 0..n / 2 {
-            let (e, o) = (2 * p, 2 * p + 1);
-            if let (Some(&ae), Some(&be), Some(&ao), Some(&bo)) =
-                (xa.get(e), xb.get(e), xa.get(o), xb.get(o))
-            {
-                if let Some(w) = self.work.get_mut(p) {
-                    *w = Complex::new(ae, be);
-                }
-                if let Some(w) = self.work.get_mut(n - 1 - p) {
-                    *w = Complex::new(-ao, -bo);
+        {
+            let (front, back) = self.work.split_at_mut(n / 2);
+            let pairs = xa.chunks_exact(2).zip(xb.chunks_exact(2));
+            for ((w_even, w_odd), (a, b)) in front.iter_mut().zip(back.iter_mut().rev()).zip(pairs) {
+                if let ([ae, ao], [be, bo]) = (a, b) {
+                    *w_even = Complex::new(*ae, *be);
+                    *w_odd = Complex::new(-ao, -bo);
                 }
             }
         }
-        Self::fft(&mut self.work, &self.fft_twiddle, &self.bit_reverse, false);
-        // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m).
-        for m in 0..n {
-            let z = self.work.get(m).copied().unwrap_or_default();
-            let zc = self
-                .work
-                .get((n - m) % n)
-                .copied()
-                .unwrap_or_default()
-                .conj();
-            let va = Complex::new(0.5 * (z.re + zc.re), 0.5 * (z.im + zc.im));
-            // (z − zc)/(2i) = (Im, −Re)/2 of (z − zc)
-            let d = z.sub(zc);
-            let vb = Complex::new(0.5 * d.im, -0.5 * d.re);
-            let q = self.quarter.get(m).copied().unwrap_or_default();
-            // DST-II index k = N − m, stored at k − 1.
-            let k1 = n - m - 1;
-            if let Some(o) = out_a.get_mut(k1) {
-                *o = q.mul(va).re;
-            }
-            if let Some(o) = out_b.get_mut(k1) {
-                *o = q.mul(vb).re;
-            }
+        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, false);
+        // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m),
+        // stored at DST-II index k = N − m, i.e. out[N − 1 − m].
+        let work = &self.work;
+        // conj(V_{(N−m) mod N}): V_0 for m = 0, then V_{N−1}, V_{N−2}, …
+        let mirrored = work.first().into_iter().chain(work.iter().skip(1).rev());
+        let rows = work
+            .iter()
+            .zip(mirrored)
+            .zip(&self.quarter)
+            .zip(out_a.iter_mut().rev().zip(out_b.iter_mut().rev()));
+        for (((&z, zm), &q), (oa, ob)) in rows {
+            let zc = zm.conj();
+            // V_a = (z + zc)/2, V_b = (z − zc)/(2i); Re(q·V).
+            let (sr, si) = (0.5 * (z.re + zc.re), 0.5 * (z.im + zc.im));
+            let (dr, di) = (0.5 * (z.re - zc.re), 0.5 * (z.im - zc.im));
+            *oa = q.re * sr - q.im * si;
+            // V_b = (di, −dr)
+            *ob = q.re * di + q.im * dr;
         }
         Ok(())
     }
@@ -208,44 +222,40 @@ impl SineTransform {
         let n = self.n;
         // d_m = c_{N−m} (m = 0..N−1) are DCT-III coefficients; with X̃_0 = 2·d_0, X̃_m = d_m,
         // W_m = e^{+iπm/2N}·(X̃_m − i·X̃_{N−m}) (X̃_N = 0) and u = ½·IFFT_unscaled(W).
-        let coefficient = |c: &[f64], m: usize| -> f64 {
-            if m >= n {
-                return 0.0;
-            }
-            let value = c.get(n - m - 1).copied().unwrap_or(0.0);
-            if m == 0 {
-                2.0 * value
+        // X̃_m = c[N−1−m] (reversed c), X̃_{N−m} = c[m−1] for m ≥ 1.
+        let rows = self
+            .work
+            .iter_mut()
+            .zip(&self.quarter)
+            .zip(ca.iter().rev().zip(cb.iter().rev()))
+            .enumerate();
+        for (m, ((s, q), (&xa, &xb))) in rows {
+            let (ya, yb) = if m == 0 {
+                (0.0, 0.0)
             } else {
-                value
-            }
-        };
-        for m in 0..n {
-            let q = self.quarter.get(m).copied().unwrap_or_default().conj();
-            let wa = q.mul(Complex::new(coefficient(ca, m), -coefficient(ca, n - m)));
-            let wb = q.mul(Complex::new(coefficient(cb, m), -coefficient(cb, n - m)));
+                (
+                    ca.get(m - 1).copied().unwrap_or(0.0),
+                    cb.get(m - 1).copied().unwrap_or(0.0),
+                )
+            };
+            let (xa, xb) = if m == 0 { (2.0 * xa, 2.0 * xb) } else { (xa, xb) };
+            // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}.
+            let (qr, qi) = (q.re, -q.im);
+            let wa = Complex::new(qr * xa + qi * ya, qi * xa - qr * ya);
+            let wb = Complex::new(qr * xb + qi * yb, qi * xb - qr * yb);
             // W_a + i·W_b
-            if let Some(s) = self.spectrum.get_mut(m) {
-                *s = Complex::new(wa.re - wb.im, wa.im + wb.re);
-            }
+            *s = Complex::new(wa.re - wb.im, wa.im + wb.re);
         }
-        self.work.copy_from_slice(&self.spectrum);
-        Self::fft(&mut self.work, &self.fft_twiddle, &self.bit_reverse, true);
-        for p in 0..n / 2 {
-            let even = self.work.get(p).copied().unwrap_or_default();
-            let odd = self.work.get(n - 1 - p).copied().unwrap_or_default();
-            let (e, o) = (2 * p, 2 * p + 1);
+        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, true);
+        let (front, back) = self.work.split_at(n / 2);
+        let outs = out_a.chunks_exact_mut(2).zip(out_b.chunks_exact_mut(2));
+        for ((even, odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(outs) {
             // out_j = (−1)^j·u_j
-            if let Some(x) = out_a.get_mut(e) {
-                *x = 0.5 * even.re;
-            }
-            if let Some(x) = out_b.get_mut(e) {
-                *x = 0.5 * even.im;
-            }
-            if let Some(x) = out_a.get_mut(o) {
-                *x = -0.5 * odd.re;
-            }
-            if let Some(x) = out_b.get_mut(o) {
-                *x = -0.5 * odd.im;
+            if let ([ae, ao], [be, bo]) = (a, b) {
+                *ae = 0.5 * even.re;
+                *be = 0.5 * even.im;
+                *ao = -0.5 * odd.re;
+                *bo = -0.5 * odd.im;
             }
         }
         Ok(())
@@ -268,5 +278,50 @@ pub fn fold_mode(k: usize, n: usize) -> Option<(usize, f64)> {
         Some((r, sign))
     } else {
         Some((2 * n - r, sign))
+    }
+}
+
+/// `target[i] += Σ_k sign_k·src[k−1]` over the modes k = 1..=src.len() that [`fold_mode`] sends to
+/// DST index i + 1 (target.len() = N): the fold pattern written as contiguous runs (modes 1..N
+/// forward, N+1..2N−1 backward, then the same with sign −1 from 2N+1, period 4N), so the loops
+/// vectorise and need no index table.
+pub fn fold_add(target: &mut [f64], src: &[f64]) {
+    let n = target.len();
+    if n == 0 {
+        return;
+    }
+    for (c, chunk) in src.chunks(n).enumerate() {
+        let sign = if (c / 2) % 2 == 0 { 1.0 } else { -1.0 };
+        if c % 2 == 0 {
+            for (t, s) in target.iter_mut().zip(chunk) {
+                *t += sign * s;
+            }
+        } else if let Some(head) = target.get_mut(..n - 1) {
+            // Mode c·N + t + 1 (t = 0..N−2) lands on index N−2−t; t = N−1 (k = 2N, 4N) vanishes.
+            for (t, s) in head.iter_mut().rev().zip(chunk) {
+                *t += sign * s;
+            }
+        }
+    }
+}
+
+/// The transpose of [`fold_add`] with a weight per mode: `dst[k−1] += scale·weight[k−1]·sign_k·
+/// src[index_k]` for k = 1..=dst.len() (modes that vanish at the supports get nothing).
+pub fn unfold_add(dst: &mut [f64], src: &[f64], weight: &[f64], scale: f64) {
+    let n = src.len();
+    if n == 0 {
+        return;
+    }
+    for (c, (chunk, w)) in dst.chunks_mut(n).zip(weight.chunks(n)).enumerate() {
+        let sign = if (c / 2) % 2 == 0 { scale } else { -scale };
+        if c % 2 == 0 {
+            for ((d, w), s) in chunk.iter_mut().zip(w).zip(src) {
+                *d += sign * w * s;
+            }
+        } else if let Some(head) = src.get(..n - 1) {
+            for ((d, w), s) in chunk.iter_mut().zip(w).zip(head.iter().rev()) {
+                *d += sign * w * s;
+            }
+        }
     }
 }

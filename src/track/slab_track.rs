@@ -63,7 +63,7 @@
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
-use super::sine_transform::{fold_mode, SineTransform};
+use super::sine_transform::{fold_add, unfold_add, SineTransform};
 use super::slab::{PlateSpec, SlabModes};
 use super::TrackError;
 use serde::{Deserialize, Serialize};
@@ -186,13 +186,6 @@ pub struct ModeCounts {
     pub slab: usize,
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Fold {
-    index: usize,
-    sign: f64,
-    valid: bool,
-}
-
 /// Per-rail field buffers of length N: [rail][field] with fields vertical, lateral foot, torsion.
 type FieldBuffers = [[Vec<f64>; 3]; 2];
 
@@ -220,7 +213,15 @@ pub struct SlabTrack {
     pad_torsion_stiffness: f64,
     pad_torsion_damping: f64,
     wavenumber: Vec<f64>,
-    folds: Vec<Fold>,
+    /// sinc(a_k·b_p/2), the pad-length weight of mode k at a pad (uniform pad pressure).
+    pad_weight: Vec<f64>,
+    /// Per bending plane (vertical, lateral) and mode: κGA·a², κGA·a, EI·a² + κGA, so that
+    /// f_q = −(κGA·a²)·q + (κGA·a)·p and f_p = (κGA·a)·q − (EI·a² + κGA)·p.
+    bending_coefficients: [[Vec<f64>; 3]; 2],
+    /// GK·a² per torsion mode.
+    torsion_coefficient: Vec<f64>,
+    /// One field's per-mode pad combination before folding (length K_max).
+    mode_scratch: Vec<f64>,
     mass: Vec<f64>,
     inverse_mass: Vec<f64>,
     rail_dofs: usize,
@@ -240,7 +241,6 @@ pub struct SlabTrack {
     at_support: FieldBuffers,
     support_force: FieldBuffers,
     modal_load: FieldBuffers,
-    slab_combination: Vec<f64>,
     loads: Vec<ContactLoad>,
     load_count: usize,
     origin: f64,
@@ -249,6 +249,8 @@ pub struct SlabTrack {
     shift_out: Vec<Vec<f64>>,
     shift_sine: Vec<f64>,
     shift_cosine: Vec<f64>,
+    /// 1/(π·m), m = 0..=2·K_max (m = 0 unused), for the overlap integrals of a shift.
+    shift_reciprocal: Vec<f64>,
     /// Rail values (x and v of w, v, θ) at the preserved contacts before a shift.
     shift_before: Vec<[f64; 6]>,
     /// Y_k at each preserved contact after a shift, row-major [contact][mode].
@@ -312,22 +314,23 @@ impl SlabTrack {
         let kl = lateral.mode_count(length, cutoff)?.max(floor);
         let kt = torsion.mode_count(length, cutoff)?.max(floor);
         let kmax = kv.max(kl).max(kt);
-        let wavenumber = (1..=kmax).map(|k| k as f64 * PI / length).collect();
-        // The fold sign carries the pad-length weight sinc(a_k·b_p/2) (uniform pad pressure).
+        let wavenumber: Vec<f64> = (1..=kmax).map(|k| k as f64 * PI / length).collect();
         let half_pad = 0.5 * f.pad_length;
-        let folds = (1..=kmax)
-            .map(|k| match fold_mode(k, n) {
-                Some((index, sign)) => Fold {
-                    index: index - 1,
-                    sign: sign * sinc(k as f64 * PI / length * half_pad),
-                    valid: true,
-                },
-                None => Fold {
-                    index: 0,
-                    sign: 0.0,
-                    valid: false,
-                },
-            })
+        let pad_weight = wavenumber.iter().map(|a| sinc(a * half_pad)).collect();
+        let coefficients = |plane: &TimoshenkoBending, count: usize| {
+            let (ks, ei) = (plane.shear_stiffness, plane.bending_stiffness);
+            let a = wavenumber.iter().take(count);
+            [
+                a.clone().map(|a| ks * a * a).collect(),
+                a.clone().map(|a| ks * a).collect(),
+                a.map(|a| ei * a * a + ks).collect(),
+            ]
+        };
+        let bending_coefficients = [coefficients(&vertical, kv), coefficients(&lateral, kl)];
+        let torsion_coefficient = wavenumber
+            .iter()
+            .take(kt)
+            .map(|a| torsion.stiffness * a * a)
             .collect();
         // Slab plate modes.
         let area = s.length * s.width;
@@ -398,7 +401,10 @@ impl SlabTrack {
             pad_torsion_stiffness: f.vertical_stiffness * width2,
             pad_torsion_damping: f.vertical_damping * width2,
             wavenumber,
-            folds,
+            pad_weight,
+            bending_coefficients,
+            torsion_coefficient,
+            mode_scratch: vec![0.0; kmax],
             inverse_mass: mass.iter().map(|m| 1.0 / m).collect(),
             mass,
             rail_dofs,
@@ -417,7 +423,6 @@ impl SlabTrack {
             at_support: field_buffers(n),
             support_force: field_buffers(n),
             modal_load: field_buffers(n),
-            slab_combination: vec![0.0; 2 * seats],
             loads: Vec::with_capacity(w.max_contacts),
             load_count: 0,
             origin,
@@ -426,6 +431,9 @@ impl SlabTrack {
             shift_out: vec![vec![0.0; kmax]; 8],
             shift_sine: vec![0.0; kmax],
             shift_cosine: vec![0.0; kmax],
+            shift_reciprocal: (0..=2 * kmax)
+                .map(|m| if m == 0 { 0.0 } else { 1.0 / (PI * m as f64) })
+                .collect(),
             shift_before: vec![[0.0; 6]; w.max_contacts],
             shift_modes: vec![0.0; w.max_contacts * kmax],
             shift_gram: vec![0.0; w.max_contacts * w.max_contacts],
@@ -718,21 +726,28 @@ impl SlabTrack {
             *slope *= a;
         }
         let (y, dy) = (&self.point_sine, &self.point_slope);
-        let field = |s: &[f64], start: usize, count: usize, shape: &[f64]| -> f64 {
-            match s.get(start..start + count) {
-                Some(q) => dot(q, shape),
-                None => 0.0,
-            }
+        let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
+        let (w, dw, sw) = {
+            let (q, dq) = field(vq, kv);
+            dot3(q, dq, y, dy)
+        };
+        let (l, dl, sl) = {
+            let (q, dq) = field(lq, kl);
+            dot3(q, dq, y, dy)
+        };
+        let (t, dt, _) = {
+            let (q, dq) = field(tq, kt);
+            dot3(q, dq, y, dy)
         };
         Ok(RailPointState {
-            vertical_displacement: field(x, vq, kv, y),
-            vertical_velocity: field(v, vq, kv, y),
-            vertical_slope: field(x, vq, kv, dy),
-            lateral_displacement: field(x, lq, kl, y),
-            lateral_velocity: field(v, lq, kl, y),
-            lateral_slope: field(x, lq, kl, dy),
-            roll_angle: field(x, tq, kt, y),
-            roll_rate: field(v, tq, kt, y),
+            vertical_displacement: w,
+            vertical_velocity: dw,
+            vertical_slope: sw,
+            lateral_displacement: l,
+            lateral_velocity: dl,
+            lateral_slope: sl,
+            roll_angle: t,
+            roll_rate: dt,
         })
     }
 
@@ -775,7 +790,9 @@ impl SlabTrack {
         Ok(())
     }
 
-    /// Generalised forces F(X, V) (not yet divided by the masses) into `f`.
+    /// Generalised forces F(X, V) (not yet divided by the masses) into `f`. Every entry of `f` is
+    /// written (no clearing pass): rail internal forces and slab mortar forces first, then the pad
+    /// and wheel loads are added.
     fn forces(
         &mut self,
         x: &[f64],
@@ -795,48 +812,59 @@ impl SlabTrack {
         let foot = self.params.rail.foot_depth;
         let (ktor, ctor) = (self.pad_torsion_stiffness, self.pad_torsion_damping);
         let norm = (2.0 / self.length).sqrt();
-        f.iter_mut().for_each(|e| *e = 0.0);
+        let rd = self.rail_dofs;
+        let (f_rails, f_slabs) = f.split_at_mut(self.slab_start.min(f.len()));
         // 1. Rail internal forces and the pad combinations k·q + c·q̇ folded onto the N supports.
-        for rail in 0..2 {
-            let base = rail * self.rail_dofs;
-            let (vq, vp, lq, lp, tq) = (
-                base,
-                base + kv,
-                base + 2 * kv,
-                base + 2 * kv + kl,
-                base + 2 * kv + 2 * kl,
-            );
-            bending_forces(&self.vertical, &self.wavenumber, kv, x, f, vq, vp);
-            bending_forces(&self.lateral, &self.wavenumber, kl, x, f, lq, lp);
-            let gk = self.torsion.stiffness;
-            for (k, a_k) in self.wavenumber.iter().enumerate().take(kt) {
-                if let (Some(fe), Some(&r)) = (f.get_mut(tq + k), x.get(tq + k)) {
-                    *fe = -gk * a_k * a_k * r;
+        for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
+            let base = rail * rd;
+            let xs = rail_fields(sub(x, base, rd), kv, kl, kt);
+            let vs = rail_fields(sub(v, base, rd), kv, kl, kt);
+            let [fqw, fpw, fqv, fpv, fr] = rail_fields_mut(f_rail, kv, kl, kt);
+            let [xqw, xpw, xqv, xpv, xr] = xs;
+            let [vqw, _, vqv, _, vr] = vs;
+            for (plane, (fq, fpp, q, p)) in [(fqw, fpw, xqw, xpw), (fqv, fpv, xqv, xpv)]
+                .into_iter()
+                .enumerate()
+            {
+                let [c1, c2, c3] = &self.bending_coefficients[plane];
+                let rows = fq.iter_mut().zip(fpp.iter_mut()).zip(q.iter().zip(p));
+                for (((fq, fpp), (q, p)), ((c1, c2), c3)) in rows.zip(c1.iter().zip(c2).zip(c3)) {
+                    *fq = c2 * p - c1 * q;
+                    *fpp = c2 * q - c3 * p;
                 }
             }
-            let comb = &mut self.combination[rail];
-            for buffer in comb.iter_mut() {
-                buffer.iter_mut().for_each(|e| *e = 0.0);
+            for ((fe, r), c) in fr.iter_mut().zip(xr).zip(&self.torsion_coefficient) {
+                *fe = -c * r;
             }
-            let [cz, cy, ct] = comb;
-            // Invalid folds carry sign 0, so every mode can be scattered unconditionally.
-            let scatter =
-                |target: &mut [f64], xs: &[f64], vs: &[f64], k: f64, c: f64, scale: f64| {
-                    for ((fold, q), dq) in self.folds.iter().zip(xs).zip(vs) {
-                        if let Some(e) = target.get_mut(fold.index) {
-                            *e += scale * fold.sign * (k * q + c * dq);
-                        }
-                    }
-                };
-
-            let (xw, vw) = (sub(x, vq, kv), sub(v, vq, kv));
-            let (xl, vl) = (sub(x, lq, kl), sub(v, lq, kl));
-            let (xt, vt) = (sub(x, tq, kt), sub(v, tq, kt));
-            scatter(cz, xw, vw, fp.vertical_stiffness, fp.vertical_damping, 1.0);
+            let [cz, cy, ct] = &mut self.combination[rail];
+            let w = &self.pad_weight;
+            let scratch = &mut self.mode_scratch;
+            // Vertical: sinc_k·(k_v·q + c_v·q̇).
+            let (kz, dz) = (fp.vertical_stiffness, fp.vertical_damping);
+            for (((s, q), dq), w) in scratch.iter_mut().zip(xqw).zip(vqw).zip(w) {
+                *s = w * (kz * q + dz * dq);
+            }
+            cz.iter_mut().for_each(|e| *e = 0.0);
+            fold_add(cz, scratch.get(..kv).unwrap_or(&[]));
             // Foot: u = v − e_f·θ.
-            scatter(cy, xl, vl, fp.lateral_stiffness, fp.lateral_damping, 1.0);
-            scatter(cy, xt, vt, fp.lateral_stiffness, fp.lateral_damping, -foot);
-            scatter(ct, xt, vt, ktor, ctor, 1.0);
+            let (ky, dy) = (fp.lateral_stiffness, fp.lateral_damping);
+            let kly = kl.max(kt);
+            if let Some(sy) = scratch.get_mut(..kly) {
+                sy.iter_mut().for_each(|e| *e = 0.0);
+                for (((s, q), dq), w) in sy.iter_mut().zip(xqv).zip(vqv).zip(w) {
+                    *s = w * (ky * q + dy * dq);
+                }
+                for (((s, q), dq), w) in sy.iter_mut().zip(xr).zip(vr).zip(w) {
+                    *s -= foot * w * (ky * q + dy * dq);
+                }
+                cy.iter_mut().for_each(|e| *e = 0.0);
+                fold_add(cy, sy);
+            }
+            for (((s, q), dq), w) in scratch.iter_mut().zip(xr).zip(vr).zip(w) {
+                *s = w * (ktor * q + ctor * dq);
+            }
+            ct.iter_mut().for_each(|e| *e = 0.0);
+            fold_add(ct, scratch.get(..kt).unwrap_or(&[]));
         }
         // 2. Rail side of the pads at the supports: three paired DST-IIIs.
         {
@@ -853,46 +881,52 @@ impl SlabTrack {
         }
         // 3. Slab side: pad forces, slab loads, mortar.
         let seats = self.seats;
+        let nm = self.counts.slab;
         let mut force_max: f64 = 0.0;
-        for s in 0..self.slab_count {
-            let base = self.slab_start + s * self.slab_dofs;
-            let nm = self.counts.slab;
-            let (iy, ipsi) = (base + nm, base + nm + 1);
-            let yaw = x.get(ipsi).copied().unwrap_or(0.0);
-            let dyaw = v.get(ipsi).copied().unwrap_or(0.0);
-            let lat = x.get(iy).copied().unwrap_or(0.0);
-            let dlat = v.get(iy).copied().unwrap_or(0.0);
-            // Slab combination k_v·z + c_v·ż at each seat (rail-major).
-            if let (Some(xs), Some(vs)) = (x.get(base..base + nm), v.get(base..base + nm)) {
-                for ((c, q), dq) in self.slab_mode_combination.iter_mut().zip(xs).zip(vs) {
-                    *c = fp.vertical_stiffness * q + fp.vertical_damping * dq;
-                }
-            }
-            for (seat, out) in self.slab_combination.iter_mut().enumerate() {
-                *out = match self.slab_modes.seat_values.get(seat * nm..(seat + 1) * nm) {
-                    Some(row) => dot(row, &self.slab_mode_combination),
-                    None => 0.0,
-                };
+        let slab_x = x.get(self.slab_start..).unwrap_or(&[]);
+        let slab_v = v.get(self.slab_start..).unwrap_or(&[]);
+        let blocks = f_slabs
+            .chunks_exact_mut(self.slab_dofs)
+            .zip(slab_x.chunks_exact(self.slab_dofs))
+            .zip(slab_v.chunks_exact(self.slab_dofs));
+        for (s, ((fs, xs), vs)) in blocks.enumerate() {
+            let (f_modes, f_rigid) = fs.split_at_mut(nm.min(fs.len()));
+            let (x_modes, x_rigid) = xs.split_at(nm.min(xs.len()));
+            let (v_modes, v_rigid) = vs.split_at(nm.min(vs.len()));
+            let lat = x_rigid.first().copied().unwrap_or(0.0);
+            let yaw = x_rigid.get(1).copied().unwrap_or(0.0);
+            let dlat = v_rigid.first().copied().unwrap_or(0.0);
+            let dyaw = v_rigid.get(1).copied().unwrap_or(0.0);
+            // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i of each mode.
+            let rows = f_modes
+                .iter_mut()
+                .zip(&mut self.slab_mode_combination)
+                .zip(x_modes.iter().zip(v_modes))
+                .zip(&self.slab_modal_stiffness);
+            for (((fe, comb), (q, dq)), kq) in rows {
+                *fe = -(kq * q + self.slab_modal_damping * dq);
+                *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
             }
             let mut slab_lateral = 0.0;
             let mut slab_yaw = 0.0;
+            let mut seat_rows = self.slab_modes.seat_values.chunks_exact(nm.max(1));
             for rail in 0..2 {
-                for j_local in 0..seats {
+                let at = &self.at_support[rail];
+                let sf = &mut self.support_force[rail];
+                for (j_local, offset) in self.seat_offset.iter().enumerate().take(seats) {
+                    // No plate modes (all above the slab cut-off): the seats do not move.
+                    let row = seat_rows.next().unwrap_or(&[]);
                     let j = s * seats + j_local;
-                    let offset = self.seat_offset.get(j_local).copied().unwrap_or(0.0);
-                    let seat = rail * seats + j_local;
-                    let z_comb = self.slab_combination.get(seat).copied().unwrap_or(0.0);
+                    let z_comb = dot(row, &self.slab_mode_combination);
                     let y_comb = fp.lateral_stiffness * (lat + offset * yaw)
                         + fp.lateral_damping * (dlat + offset * dyaw);
-                    let at = &self.at_support[rail];
                     let rz = norm * at[0].get(j).copied().unwrap_or(0.0);
                     let ry = norm * at[1].get(j).copied().unwrap_or(0.0);
                     let rt = norm * at[2].get(j).copied().unwrap_or(0.0);
-                    let fz = -(rz - z_comb);
-                    let fy = -(ry - y_comb);
+                    let fz = z_comb - rz;
+                    let fy = y_comb - ry;
                     let mt = -rt - foot * fy;
                     force_max = force_max.max(fz.abs());
-                    let sf = &mut self.support_force[rail];
                     if let Some(e) = sf[0].get_mut(j) {
                         *e = fz;
                     }
@@ -903,38 +937,18 @@ impl SlabTrack {
                         *e = mt;
                     }
                     // Reactions on the slab: −fz at the seat, −fy on Y_s and ψ_s.
-                    if let (Some(row), Some(fs)) = (
-                        self.slab_modes.seat_values.get(seat * nm..(seat + 1) * nm),
-                        f.get_mut(base..base + nm),
-                    ) {
-                        for (fe, phi) in fs.iter_mut().zip(row) {
-                            *fe -= phi * fz;
-                        }
+                    for (fe, phi) in f_modes.iter_mut().zip(row) {
+                        *fe -= phi * fz;
                     }
                     slab_lateral -= fy;
                     slab_yaw -= fy * offset;
                 }
             }
-            if let (Some(fs), Some(xs), Some(vs)) = (
-                f.get_mut(base..base + nm),
-                x.get(base..base + nm),
-                v.get(base..base + nm),
-            ) {
-                for ((fe, q), (dq, kq)) in fs
-                    .iter_mut()
-                    .zip(xs)
-                    .zip(vs.iter().zip(&self.slab_modal_stiffness))
-                {
-                    *fe -= kq * q + self.slab_modal_damping * dq;
-                }
-            }
-            if let Some(e) = f.get_mut(iy) {
-                *e = slab_lateral
+            if let [fy, fpsi, ..] = f_rigid {
+                *fy = slab_lateral
                     - self.slab_lateral_stiffness * lat
                     - self.slab_lateral_damping * dlat;
-            }
-            if let Some(e) = f.get_mut(ipsi) {
-                *e = slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw;
+                *fpsi = slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw;
             }
         }
         self.fastener_force_max = force_max;
@@ -951,40 +965,44 @@ impl SlabTrack {
                 )?;
             }
         }
-        for rail in 0..2 {
-            let base = rail * self.rail_dofs;
-            let starts = [
-                (base, kv),
-                (base + 2 * kv, kl),
-                (base + 2 * kv + 2 * kl, kt),
-            ];
-            for (field, &(start, count)) in starts.iter().enumerate() {
-                let load = &self.modal_load[rail][field];
-                for (k, fold) in self.folds.iter().enumerate().take(count) {
-                    if fold.valid {
-                        if let (Some(fe), Some(&q)) = (f.get_mut(start + k), load.get(fold.index)) {
-                            *fe += norm * fold.sign * q;
-                        }
-                    }
-                }
-            }
+        for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
+            let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
+            let load = &self.modal_load[rail];
+            unfold_add(fqw, &load[0], &self.pad_weight, norm);
+            unfold_add(fqv, &load[1], &self.pad_weight, norm);
+            unfold_add(fr, &load[2], &self.pad_weight, norm);
         }
-        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`.
+        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`, two loads of
+        // one rail per pass over the modes.
         if with_loads {
             let kmax = self.wavenumber.len();
-            for (i, load) in self.loads.iter().take(self.load_count).enumerate() {
-                let base = load.rail.index() * self.rail_dofs;
-                let Some(y) = self.load_modes.get(i * kmax..(i + 1) * kmax) else {
-                    continue;
+            for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
+                let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
+                let side = if rail == 0 {
+                    RailSide::Left
+                } else {
+                    RailSide::Right
                 };
-                for (start, count, value) in [
-                    (base, kv, load.vertical_force),
-                    (base + 2 * kv, kl, load.lateral_force),
-                    (base + 2 * kv + 2 * kl, kt, load.roll_moment),
-                ] {
-                    if let Some(fs) = f.get_mut(start..start + count) {
-                        for (fe, yk) in fs.iter_mut().zip(y) {
-                            *fe += value * yk;
+                let mut on_rail = self
+                    .loads
+                    .iter()
+                    .take(self.load_count)
+                    .zip(self.load_modes.chunks_exact(kmax.max(1)))
+                    .filter(|(l, _)| l.rail == side);
+                loop {
+                    let Some((l1, y1)) = on_rail.next() else {
+                        break;
+                    };
+                    match on_rail.next() {
+                        Some((l2, y2)) => {
+                            add_two(fqw, y1, y2, l1.vertical_force, l2.vertical_force);
+                            add_two(fqv, y1, y2, l1.lateral_force, l2.lateral_force);
+                            add_two(fr, y1, y2, l1.roll_moment, l2.roll_moment);
+                        }
+                        None => {
+                            add_two(fqw, y1, y1, l1.vertical_force, 0.0);
+                            add_two(fqv, y1, y1, l1.lateral_force, 0.0);
+                            add_two(fr, y1, y1, l1.roll_moment, 0.0);
                         }
                     }
                 }
@@ -1286,6 +1304,7 @@ impl SlabTrack {
                 }
             }
             project(
+                &self.shift_reciprocal,
                 &self.shift_sine,
                 &self.shift_cosine,
                 count,
@@ -1472,35 +1491,48 @@ fn solve_in_place(g: &mut [f64], rhs: &mut [f64], m: usize) {
     }
 }
 
-/// Bending-plane modal forces: f_q = −κGA·(a²q − a·p), f_p = −(EI·a²·p + κGA·(p − a·q)).
-fn bending_forces(
-    plane: &TimoshenkoBending,
-    wavenumber: &[f64],
-    count: usize,
-    x: &[f64],
-    f: &mut [f64],
-    q0: usize,
-    p0: usize,
-) {
-    let (ks, ei) = (plane.shear_stiffness, plane.bending_stiffness);
-    for (k, a) in wavenumber.iter().enumerate().take(count) {
-        let q = x.get(q0 + k).copied().unwrap_or(0.0);
-        let p = x.get(p0 + k).copied().unwrap_or(0.0);
-        let shear = ks * (a * q - p);
-        if let Some(e) = f.get_mut(q0 + k) {
-            *e = -shear * a;
-        }
-        if let Some(e) = f.get_mut(p0 + k) {
-            *e = -(ei * a * a * p - shear);
-        }
+/// The five fields of one rail's slice (q_w, p_w, q_v, p_v, r with K_v, K_v, K_l, K_l, K_t
+/// entries); empty slices where `s` is too short.
+fn rail_fields(s: &[f64], kv: usize, kl: usize, kt: usize) -> [&[f64]; 5] {
+    let mut out: [&[f64]; 5] = [&[]; 5];
+    let mut rest = s;
+    for (o, count) in out.iter_mut().zip([kv, kv, kl, kl, kt]) {
+        let (head, tail) = rest.split_at_checked(count).unwrap_or((rest, &[]));
+        *o = head;
+        rest = tail;
+    }
+    out
+}
+
+/// [`rail_fields`] for a mutable slice.
+fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64]; 5] {
+    let mut out: [&mut [f64]; 5] = Default::default();
+    let mut rest = s;
+    for (o, count) in out.iter_mut().zip([kv, kv, kl, kl, kt]) {
+        let taken = std::mem::take(&mut rest);
+        let split = count.min(taken.len());
+        let (head, tail) = taken.split_at_mut(split);
+        *o = head;
+        rest = tail;
+    }
+    out
+}
+
+/// `f[k] += a·y1[k] + b·y2[k]` over the common length.
+fn add_two(f: &mut [f64], y1: &[f64], y2: &[f64], a: f64, b: f64) {
+    for ((fe, p), q) in f.iter_mut().zip(y1).zip(y2) {
+        *fe += a * p + b * q;
     }
 }
 
 /// out_v[k] = Σ_k' T_kk'·in_v[k'] for the 8 gathered vectors, with T the overlap matrix of the
 /// sine (or cosine) modes of a window shifted by s: T = (I1 ∓ I2)/L, where (with σ_k = sin(a_k s),
 /// ζ = (−1)^{k+k'}) I1/L = (ζσ_k − σ_k')/(π(k' − k)), I2/L = (−ζσ_k − σ_k')/(π(k' + k)), and
-/// I1/L = (1 − s/L)·cos(a_k s) on the diagonal.
+/// I1/L = (1 − s/L)·cos(a_k s) on the diagonal. The reciprocals 1/(π·m) come from one table, so
+/// the inner loop has no division.
+#[allow(clippy::too_many_arguments)]
 fn project(
+    reciprocal: &[f64],
     sine_shift: &[f64],
     cosine_shift: &[f64],
     count: usize,
@@ -1514,20 +1546,21 @@ fn project(
     }
     let mut row = [0.0; 8];
     for k in 0..count {
-        let kk = (k + 1) as f64;
         let sk = sine_shift.get(k).copied().unwrap_or(0.0);
         let ck = cosine_shift.get(k).copied().unwrap_or(0.0);
         row.iter_mut().for_each(|e| *e = 0.0);
-        for kp in 0..count {
-            let kkp = (kp + 1) as f64;
-            let skp = sine_shift.get(kp).copied().unwrap_or(0.0);
+        let tail = sine_shift.iter().take(count).enumerate();
+        for (kp, &skp) in tail {
             let zeta = if (k + kp) % 2 == 0 { 1.0 } else { -1.0 };
             let i1 = if k == kp {
                 remaining * ck
             } else {
-                (zeta * sk - skp) / (PI * (kkp - kk))
+                // 1/(π(k' − k)) with sign.
+                let d = reciprocal.get(k.abs_diff(kp)).copied().unwrap_or(0.0);
+                let d = if kp > k { d } else { -d };
+                (zeta * sk - skp) * d
             };
-            let i2 = (-zeta * sk - skp) / (PI * (kkp + kk));
+            let i2 = (-zeta * sk - skp) * reciprocal.get(k + kp + 2).copied().unwrap_or(0.0);
             let t = if cosine { i1 + i2 } else { i1 - i2 };
             for (acc, input) in row.iter_mut().zip(inputs) {
                 *acc += t * input.get(kp).copied().unwrap_or(0.0);
@@ -1576,31 +1609,90 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)`) for every k, by complex
-/// rotation in blocks of 8 (8 independent products per block, a chain of K/8 block steps,
-/// re-seeded exactly every 128 modes so the rounding drift stays ~1e-14).
-fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], mut cosine: Option<&mut [f64]>) {
-    let mut base = [(0.0, 0.0); 8];
-    for (m, b) in base.iter_mut().enumerate() {
-        let (s, c) = ((m + 1) as f64 * alpha).sin_cos();
-        *b = (c, s);
+/// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
+/// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
+/// rounding drift stays ~1e-14.
+fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
+    let mut base_s = [0.0; 8];
+    let mut base_c = [0.0; 8];
+    for (m, (s, c)) in base_s.iter_mut().zip(base_c.iter_mut()).enumerate() {
+        let (sm, cm) = ((m + 1) as f64 * alpha).sin_cos();
+        *s = norm * sm;
+        *c = norm * cm;
     }
     let (s8, c8) = (8.0 * alpha).sin_cos();
-    let mut block = (1.0, 0.0);
-    for (b, chunk) in sine.chunks_mut(8).enumerate() {
-        if b % 16 == 0 {
-            let (s, c) = ((8 * b) as f64 * alpha).sin_cos();
-            block = (c, s);
+    let (mut cur_s, mut cur_c) = (base_s, base_c);
+    let reseed = |b: usize, cur_s: &mut [f64; 8], cur_c: &mut [f64; 8]| {
+        let (sb, cb) = ((8 * b) as f64 * alpha).sin_cos();
+        for m in 0..8 {
+            cur_s[m] = sb * base_c[m] + cb * base_s[m];
+            cur_c[m] = cb * base_c[m] - sb * base_s[m];
         }
-        for (e, (c, s)) in chunk.iter_mut().zip(base) {
-            *e = norm * (block.1 * c + block.0 * s);
+    };
+    let rotate = |cur_s: &mut [f64; 8], cur_c: &mut [f64; 8]| {
+        for (s, c) in cur_s.iter_mut().zip(cur_c.iter_mut()) {
+            let (so, co) = (*s, *c);
+            *s = so * c8 + co * s8;
+            *c = co * c8 - so * s8;
         }
-        if let Some(cos) = cosine.as_deref_mut() {
-            if let Some(out) = cos.get_mut(8 * b..(8 * b + 8).min(cos.len())) {
-                for (e, (c, s)) in out.iter_mut().zip(base) {
-                    *e = norm * (block.0 * c - block.1 * s);
+    };
+    match cosine {
+        Some(cosine) => {
+            for (b, (sc, cc)) in sine.chunks_mut(8).zip(cosine.chunks_mut(8)).enumerate() {
+                if b > 0 && b % 16 == 0 {
+                    reseed(b, &mut cur_s, &mut cur_c);
                 }
+                sc.iter_mut().zip(&cur_s).for_each(|(e, v)| *e = *v);
+                cc.iter_mut().zip(&cur_c).for_each(|(e, v)| *e = *v);
+                rotate(&mut cur_s, &mut cur_c);
             }
         }
-        block = (block.0 * c8 - block.1 * s8, block.0 * s8 + block.1 * c8);
+        None => {
+            for (b, sc) in sine.chunks_mut(8).enumerate() {
+                if b > 0 && b % 16 == 0 {
+                    reseed(b, &mut cur_s, &mut cur_c);
+                }
+                sc.iter_mut().zip(&cur_s).for_each(|(e, v)| *e = *v);
+                rotate(&mut cur_s, &mut cur_c);
+            }
+        }
     }
+}
+
+/// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
+/// over a field gives its displacement, rate and slope at a point.
+fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
+    let n = q.len().min(dq.len()).min(y.len()).min(dy.len());
+    let (q, dq, y, dy) = (
+        q.get(..n).unwrap_or(&[]),
+        dq.get(..n).unwrap_or(&[]),
+        y.get(..n).unwrap_or(&[]),
+        dy.get(..n).unwrap_or(&[]),
+    );
+    let mut acc = [[0.0; 4]; 3];
+    let chunks = q
+        .chunks_exact(4)
+        .zip(dq.chunks_exact(4))
+        .zip(y.chunks_exact(4).zip(dy.chunks_exact(4)));
+    for ((q4, d4), (y4, s4)) in chunks {
+        for l in 0..4 {
+            acc[0][l] += q4[l] * y4[l];
+            acc[1][l] += d4[l] * y4[l];
+            acc[2][l] += q4[l] * s4[l];
+        }
+    }
+    let tail = 4 * (n / 4);
+    let mut sums = acc.map(|a| a.iter().sum::<f64>());
+    for k in tail..n {
+        let (qk, dk, yk, sk) = (
+            q.get(k).copied().unwrap_or(0.0),
+            dq.get(k).copied().unwrap_or(0.0),
+            y.get(k).copied().unwrap_or(0.0),
+            dy.get(k).copied().unwrap_or(0.0),
+        );
+        sums[0] += qk * yk;
+        sums[1] += dk * yk;
+        sums[2] += qk * sk;
+    }
+    (sums[0], sums[1], sums[2])
 }

@@ -930,6 +930,34 @@ fn wheel_run(
     allow_shift: bool,
     steps: usize,
 ) -> (Vec<f64>, Vec<usize>) {
+    let run = wheel_run_on(p, origin, allow_shift, steps, &|_| 0.0, 0.0);
+    (run.force, run.shifts)
+}
+
+/// Time series of one wheel run (per step).
+struct WheelRun {
+    /// Contact force [N].
+    force: Vec<f64>,
+    /// Rail vertical displacement under the wheel [m].
+    rail: Vec<f64>,
+    /// Largest vertical pad force over the window [N].
+    fastener: Vec<f64>,
+    /// Steps after which the window shifted.
+    shifts: Vec<usize>,
+}
+
+/// [`wheel_run`] on a vertical irregularity `profile(x)` [m, + down = a dip] of the rail under
+/// the wheel (the contact compression is z_wheel − w_rail − profile), for a wheel `lead` [m]
+/// ahead of the car centre that the window follows (the window shifts when the car centre is
+/// due; ±10 m are the outer wheelsets of the car).
+fn wheel_run_on(
+    p: &TrackParams,
+    origin: f64,
+    allow_shift: bool,
+    steps: usize,
+    profile: &dyn Fn(f64) -> f64,
+    lead: f64,
+) -> WheelRun {
     let (mass, weight, hertz, speed, dt) = (1000.0, 70e3, 1.2e9, 300.0 / 3.6, 1e-5);
     let start = 32.0 * 0.629;
     let mut track = SlabTrack::new(p, origin).unwrap();
@@ -947,26 +975,34 @@ fn wheel_run(
     let w0 = track
         .rail_at(&x[..dofs], &zeros, RailSide::Left, start)
         .unwrap();
-    x[dofs] = w0.vertical_displacement + weight / contact;
+    x[dofs] = w0.vertical_displacement + profile(start) + weight / contact;
     let mut v = vec![0.0; dofs + 1];
     let mut a = vec![0.0; dofs + 1];
-    let mut forces = Vec::with_capacity(steps);
-    let mut shifts = Vec::new();
-    let accel =
-        |track: &mut SlabTrack, x: &[f64], v: &[f64], a: &mut [f64], position: f64| -> f64 {
-            let r = track
-                .rail_at(&x[..dofs], &v[..dofs], RailSide::Left, position)
-                .unwrap();
-            let f = contact * (x[dofs] - r.vertical_displacement);
-            track
-                .set_contact_loads(&[load(RailSide::Left, position, f)])
-                .unwrap();
-            track
-                .accelerations(0.0, &x[..dofs], &v[..dofs], &mut a[..dofs])
-                .unwrap();
-            a[dofs] = (weight - f) / mass;
-            f
-        };
+    let mut out = WheelRun {
+        force: Vec::with_capacity(steps),
+        rail: Vec::with_capacity(steps),
+        fastener: Vec::with_capacity(steps),
+        shifts: Vec::new(),
+    };
+    let accel = |track: &mut SlabTrack,
+                 x: &[f64],
+                 v: &[f64],
+                 a: &mut [f64],
+                 position: f64|
+     -> (f64, f64) {
+        let r = track
+            .rail_at(&x[..dofs], &v[..dofs], RailSide::Left, position)
+            .unwrap();
+        let f = contact * (x[dofs] - r.vertical_displacement - profile(position));
+        track
+            .set_contact_loads(&[load(RailSide::Left, position, f)])
+            .unwrap();
+        track
+            .accelerations(0.0, &x[..dofs], &v[..dofs], &mut a[..dofs])
+            .unwrap();
+        a[dofs] = (weight - f) / mass;
+        (f, r.vertical_displacement)
+    };
     accel(&mut track, &x, &v, &mut a, start);
     let mut a_prev = a.clone();
     let (mut xn, mut vn, mut an) = (x.clone(), v.clone(), a.clone());
@@ -977,13 +1013,15 @@ fn wheel_run(
             vn[k] = v[k] + ((1.0 + phi) * a[k] - phi * a_prev[k]) * dt;
         }
         let position = start + speed * (i + 1) as f64 * dt;
-        let f = accel(&mut track, &xn, &vn, &mut an, position);
+        let (f, w) = accel(&mut track, &xn, &vn, &mut an, position);
         std::mem::swap(&mut x, &mut xn);
         std::mem::swap(&mut v, &mut vn);
         std::mem::swap(&mut a_prev, &mut a);
         std::mem::swap(&mut a, &mut an);
-        forces.push(f);
-        if allow_shift && track.window_shift_due(position) {
+        out.force.push(f);
+        out.rail.push(w);
+        out.fastener.push(track.fastener_force_max());
+        if allow_shift && track.window_shift_due(position - lead) {
             track
                 .shift_window(
                     &mut x[..dofs],
@@ -993,10 +1031,10 @@ fn wheel_run(
                     &[(RailSide::Left, position)],
                 )
                 .unwrap();
-            shifts.push(i);
+            out.shifts.push(i);
         }
     }
-    (forces, shifts)
+    out
 }
 
 /// A wheel (1000 kg unsprung mass, 70 kN static load, linear contact spring 1.2e9 N/m) runs at
@@ -1352,4 +1390,131 @@ fn cost_breakdown() {
     few_rail.window.rail_cutoff_frequency = 300.0;
     let (t_rail, _) = time(&few_rail, 8);
     println!("accelerations, default: {t0:.2} µs; without the 8 loads {t_noload:.2} µs; slab modes {s0} → {s1}: {t_slab:.2} µs; rail modes → 300 Hz cut-off: {t_rail:.2} µs");
+}
+
+/// The run-wise fold and unfold of the force routine against the mode-by-mode fold (oracle:
+/// `fold_mode`, itself checked against the direct sine values above). Exact up to rounding.
+#[test]
+fn run_wise_fold_matches_fold_mode() {
+    use super::sine_transform::{fold_add, unfold_add};
+    for (n, k_total) in [(4usize, 19usize), (8, 40), (16, 72), (16, 9)] {
+        let src: Vec<f64> = (0..k_total).map(|k| (0.7 * k as f64).cos() + 0.1).collect();
+        let weight: Vec<f64> = (0..k_total).map(|k| 1.0 / (1.0 + k as f64)).collect();
+        let mut folded = vec![0.0; n];
+        fold_add(&mut folded, &src);
+        let mut direct = vec![0.0; n];
+        let support: Vec<f64> = (0..n).map(|j| (0.3 * j as f64).sin() - 0.2).collect();
+        let mut unfolded = vec![0.0; k_total];
+        unfold_add(&mut unfolded, &support, &weight, 2.0);
+        for k in 1..=k_total {
+            let want = match fold_mode(k, n) {
+                Some((i, sign)) => {
+                    direct[i - 1] += sign * src[k - 1];
+                    2.0 * weight[k - 1] * sign * support[i - 1]
+                }
+                None => 0.0,
+            };
+            assert!((unfolded[k - 1] - want).abs() < 1e-14, "n {n} k {k}");
+        }
+        for i in 0..n {
+            assert!((folded[i] - direct[i]).abs() < 1e-13, "n {n} i {i}");
+        }
+    }
+}
+
+/// A fixed, broadband vertical irregularity [m]: 48 sines of wavelength 0.03–6 m (2.8 kHz to
+/// 14 Hz at 300 km/h), amplitude ∝ wavelength^0.75 scaled to 0.1 mm RMS overall, phases from a
+/// fixed integer hash (deterministic). A test input, not a measured spectrum.
+fn broadband_profile(x: f64) -> f64 {
+    let count = 48;
+    let (shortest, longest) = (0.03f64, 6.0f64);
+    let amplitude = |i: usize| {
+        let lambda = shortest * (longest / shortest).powf(i as f64 / (count - 1) as f64);
+        (lambda, lambda.powf(0.75))
+    };
+    let total: f64 = (0..count).map(|i| 0.5 * amplitude(i).1.powi(2)).sum::<f64>();
+    let scale = 1e-4 / total.sqrt();
+    (0..count)
+        .map(|i| {
+            let (lambda, a) = amplitude(i);
+            let phase = ((i * 2_654_435_761) % 1000) as f64 * 2.0 * PI / 1000.0;
+            scale * a * (2.0 * PI * x / lambda + phase).sin()
+        })
+        .sum()
+}
+
+/// Convergence study (a measurement; `cargo test --release -p vtcd --lib -- --ignored
+/// --nocapture convergence_of_what_users_look_at`): a wheel at 300 km/h on smooth and on
+/// broadband-irregular track, RMS and peak of the wheel–rail force fluctuation, RMS rail
+/// displacement under the wheel and the peak fastener force, against window length and mode
+/// density, each relative to the densest, longest configuration.
+#[test]
+#[ignore]
+fn convergence_of_what_users_look_at() {
+    let steps = 20_000;
+    let settle = 6000;
+    let stats = |r: &WheelRun| {
+        let tail = &r.force[settle..];
+        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+        let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
+        let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+        let w = &r.rail[settle..];
+        let w_rms = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
+        let fast = r.fastener[settle..].iter().fold(0.0f64, |m, x| m.max(*x));
+        [rms, peak, w_rms * 1e6, fast]
+    };
+    let lead: f64 = std::env::var("VTCD_STUDY_LEAD")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.0);
+    let configs: Vec<(usize, f64, f64)> = std::env::var("VTCD_STUDY")
+        .ok()
+        .map(|s| {
+            s.split(';')
+                .map(|c| {
+                    let v: Vec<f64> = c.split(',').map(|x| x.parse().unwrap()).collect();
+                    (v[0] as usize, v[1], v[2])
+                })
+                .collect()
+        })
+        .unwrap_or_else(|| {
+            vec![
+                (256, 6.0, 2000.0),
+                (128, 6.0, 2000.0),
+                (128, 4.5, 2000.0),
+                (128, 3.5, 2000.0),
+                (128, 3.0, 2000.0),
+                (128, 2.5, 2000.0),
+                (128, 0.0, 2000.0),
+                (64, 4.5, 2000.0),
+                (64, 3.0, 2000.0),
+            ]
+        });
+    for (name, profile) in [
+        ("smooth", &(|_: f64| 0.0) as &dyn Fn(f64) -> f64),
+        ("irregular", &broadband_profile),
+    ] {
+        let mut reference = None;
+        for &(n, per_support, cutoff) in &configs {
+            let mut p = params_with(n);
+            p.window.modes_per_support = per_support;
+            p.window.rail_cutoff_frequency = cutoff;
+            // Same absolute start for every window length: origin so that the car centre (the
+            // wheel − lead) starts half a pitch behind the window's centre, the wheel as far
+            // ahead in the window as the car's leading wheel can be after a shift.
+            let origin = 32.0 * 0.629 - lead - 0.5 * n as f64 * 0.629 + 0.5 * 8.0 * 0.629;
+            let run = wheel_run_on(&p, origin, true, steps, profile, lead);
+            let s = stats(&run);
+            let r = *reference.get_or_insert(s);
+            let k = SlabTrack::new(&p, 0.0).unwrap().mode_counts();
+            println!(
+                "{name:9} N {n:3} {per_support:4.2}/support {cutoff:4.0} Hz (K {}/{}/{}): force RMS {:8.2} N ({:+6.2} %), peak {:8.1} N ({:+6.2} %), rail RMS {:7.2} µm ({:+6.2} %), fastener max {:8.0} N ({:+6.2} %)",
+                k.vertical, k.lateral, k.torsion,
+                s[0], 100.0 * (s[0] / r[0] - 1.0),
+                s[1], 100.0 * (s[1] / r[1] - 1.0),
+                s[2], 100.0 * (s[2] / r[2] - 1.0),
+                s[3], 100.0 * (s[3] / r[3] - 1.0),
+            );
+        }
+    }
 }
