@@ -299,8 +299,16 @@ impl MortarParams {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WindowParams {
     /// N, supports per rail in the window (a power of two, a multiple of fasteners_per_slab) [-];
-    /// 128 → L = 80.5 m: the car's wheelsets span 20 m, leaving ≥ 27 m (≥ 30 decay lengths 1/β of
-    /// the rail on its pads) to each simply supported end at any window position.
+    /// 64 → L = 40.3 m. The car's outer wheelsets sit ±10 m from its centre and the window
+    /// centre follows the car within half a slab pitch (2.5 m), so every wheel stays ≥ 7.6 m
+    /// (≥ 9 decay lengths 1/β = 0.80 m of the rail on its pads, static end effect e^{−9.5} ≈
+    /// 1e-4) from either simply supported end. Measured against a 161-m window (N = 256), a
+    /// wheel at the outer-wheelset position (+10 m and −10 m, the worst) at 300 km/h changes by
+    /// at most: RMS wheel–rail force 0.02 % smooth / 0.09 % irregular, peak force 0.75 % /
+    /// 0.61 %, RMS rail displacement under the wheel 0.00 %, peak fastener force 0.01 % /
+    /// 0.07 % (test `a_forty_metre_window_is_long_enough_for_the_outer_wheelsets`; irregular =
+    /// the broadband 0.1 mm RMS test profile, 14 Hz–2.8 kHz). 128 (80.5 m, the previous default)
+    /// costs twice as much per substep for changes below 0.1 %.
     pub support_count: usize,
     /// Cut-off frequency of the rail modes [Hz]; 2000 (issue 5: ≥ 2 kHz, above the pinned–pinned
     /// frequency ≈ 1.1 kHz).
@@ -309,10 +317,22 @@ pub struct WindowParams {
     /// half-wavelength L/K is 0.22·d. The deflection between two supports (the stiffness
     /// variation a wheel feels at the support-passing frequency) and the rail's local shape under
     /// each pad converge only there: 2 kHz alone gives K ≈ 1.5·N and a mid-span-minus-support
-    /// static deflection 10× too small, and the RMS wheel–rail force of a wheel at 300 km/h on
-    /// smooth track changes by 615 → 626 → 647 → 649 N for 2.5, 3, 4.5, 6 modes per support
-    /// (tests `support_discreteness_converges`, `raising_the_cut_offs_…`). Each field gets the
-    /// larger of this count and the cut-off frequency's.
+    /// static deflection 10× too small. Measured (study `convergence_of_what_users_look_at`, one
+    /// wheel at 300 km/h, against 6 modes per support; smooth track / broadband irregular track):
+    ///
+    /// | modes/support | RMS force        | peak force        | RMS rail displ. | peak fastener |
+    /// |---------------|------------------|-------------------|-----------------|---------------|
+    /// | 0 (2 kHz: 1.5)| −73 % / +0.6 %   | −67 % / +4.3 %    | −1.5 % / −1.5 % | −1.9 % / −1.4 % |
+    /// | 2.5           | −5.3 % / +0.08 % | −12 % / −0.46 %   | −0.5 % / −0.5 % | −0.8 % / −0.7 % |
+    /// | 3.0           | −3.5 % / +0.06 % | −11 % / −0.36 %   | −0.35 % / −0.35 %| −0.6 % / −0.5 % |
+    /// | 3.5           | −3.2 % / +0.04 % | −10 % / −0.34 %   | −0.25 % / −0.25 %| −0.4 % / −0.35 %|
+    /// | 4.5           | −0.5 % / +0.01 % | −2.4 % / −0.02 %  | −0.10 % / −0.10 %| −0.12 % / −0.10 %|
+    ///
+    /// (smooth-track RMS 645 N and peak 1149 N at 6/support are the support-passing force alone;
+    /// irregular-track RMS 12.9 kN). Only 4.5 keeps the smooth-track RMS within 2 %, so the floor
+    /// stays; fewer modes would need a quasi-static correction of the truncated modes at the pads
+    /// and under the wheels (not implemented). Each field gets the larger of this count and the
+    /// cut-off frequency's; the cost per substep grows about linearly with it.
     pub modes_per_support: f64,
     /// Maximum number of wheel–rail contacts per substep [-]; 16 (4 wheelsets × 2 rails, ×2 spare
     /// for two-point contact).
@@ -322,7 +342,7 @@ pub struct WindowParams {
 impl Default for WindowParams {
     fn default() -> Self {
         Self {
-            support_count: 128,
+            support_count: 64,
             rail_cutoff_frequency: 2000.0,
             modes_per_support: 4.5,
             max_contacts: 16,

@@ -107,7 +107,12 @@ impl SineTransform {
     /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N}, unscaled).
     /// The first two stages (twiddles 1 and ∓i) are written out; the others run over contiguous
     /// per-stage twiddles, with split slices instead of indexed access.
-    fn fft(work: &mut [Complex], stage_twiddle: &[Complex], swaps: &[(usize, usize)], inverse: bool) {
+    fn fft(
+        work: &mut [Complex],
+        stage_twiddle: &[Complex],
+        swaps: &[(usize, usize)],
+        inverse: bool,
+    ) {
         let n = work.len();
         for &(i, j) in swaps {
             work.swap(i, j);
@@ -180,7 +185,8 @@ impl SineTransform {
         {
             let (front, back) = self.work.split_at_mut(n / 2);
             let pairs = xa.chunks_exact(2).zip(xb.chunks_exact(2));
-            for ((w_even, w_odd), (a, b)) in front.iter_mut().zip(back.iter_mut().rev()).zip(pairs) {
+            for ((w_even, w_odd), (a, b)) in front.iter_mut().zip(back.iter_mut().rev()).zip(pairs)
+            {
                 if let ([ae, ao], [be, bo]) = (a, b) {
                     *w_even = Complex::new(*ae, *be);
                     *w_odd = Complex::new(-ao, -bo);
@@ -238,7 +244,11 @@ impl SineTransform {
                     cb.get(m - 1).copied().unwrap_or(0.0),
                 )
             };
-            let (xa, xb) = if m == 0 { (2.0 * xa, 2.0 * xb) } else { (xa, xb) };
+            let (xa, xb) = if m == 0 {
+                (2.0 * xa, 2.0 * xb)
+            } else {
+                (xa, xb)
+            };
             // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}.
             let (qr, qi) = (q.re, -q.im);
             let wa = Complex::new(qr * xa + qi * ya, qi * xa - qr * ya);

@@ -39,7 +39,7 @@
 //! rest ahead), and every rail field is re-projected, f_new(x) = f_old(x + P) on [0, L − P] and
 //! 0 ahead, onto the same sine (or cosine) modes, with the closed-form overlap integrals (no
 //! stored matrix). The re-projection is applied to X, V, A and A_{n−1} of the integrator, so the
-//! shifted state is the same track seen from a window P further on; under the wheels (≥ 27 m
+//! shifted state is the same track seen from a window P further on; under the wheels (≥ 7.6 m
 //! from either end for the default) nothing changes but the truncation of the modal series.
 //! The cost of a shift is ~2·(2K_v² + 2K_l² + K_t²) multiply–adds, once per P/v. The L²
 //! re-projection loses the part of the shifted field above the cut-off (~1e-6 of the deflection
@@ -989,10 +989,7 @@ impl SlabTrack {
                     .take(self.load_count)
                     .zip(self.load_modes.chunks_exact(kmax.max(1)))
                     .filter(|(l, _)| l.rail == side);
-                loop {
-                    let Some((l1, y1)) = on_rail.next() else {
-                        break;
-                    };
+                while let Some((l1, y1)) = on_rail.next() {
                     match on_rail.next() {
                         Some((l2, y2)) => {
                             add_two(fqw, y1, y2, l1.vertical_force, l2.vertical_force);
@@ -1642,8 +1639,8 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
-                sc.iter_mut().zip(&cur_s).for_each(|(e, v)| *e = *v);
-                cc.iter_mut().zip(&cur_c).for_each(|(e, v)| *e = *v);
+                copy_lanes(sc, &cur_s);
+                copy_lanes(cc, &cur_c);
                 rotate(&mut cur_s, &mut cur_c);
             }
         }
@@ -1652,10 +1649,18 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
-                sc.iter_mut().zip(&cur_s).for_each(|(e, v)| *e = *v);
+                copy_lanes(sc, &cur_s);
                 rotate(&mut cur_s, &mut cur_c);
             }
         }
+    }
+}
+
+/// `dst = lanes` for a full block of 8, element by element for the last, shorter one.
+fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
+    match <&mut [f64; 8]>::try_from(&mut *dst) {
+        Ok(full) => *full = *lanes,
+        Err(_) => dst.iter_mut().zip(lanes).for_each(|(e, v)| *e = *v),
     }
 }
 
@@ -1669,27 +1674,35 @@ fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
         y.get(..n).unwrap_or(&[]),
         dy.get(..n).unwrap_or(&[]),
     );
-    let mut acc = [[0.0; 4]; 3];
-    let chunks = q
-        .chunks_exact(4)
-        .zip(dq.chunks_exact(4))
-        .zip(y.chunks_exact(4).zip(dy.chunks_exact(4)));
-    for ((q4, d4), (y4, s4)) in chunks {
-        for l in 0..4 {
-            acc[0][l] += q4[l] * y4[l];
-            acc[1][l] += d4[l] * y4[l];
-            acc[2][l] += q4[l] * s4[l];
+    let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let (cq, cd, cy, cs) = (
+        q.chunks_exact(4),
+        dq.chunks_exact(4),
+        y.chunks_exact(4),
+        dy.chunks_exact(4),
+    );
+    let (rq, rd, ry, rs) = (
+        cq.remainder(),
+        cd.remainder(),
+        cy.remainder(),
+        cs.remainder(),
+    );
+    for (((q4, d4), y4), s4) in cq.zip(cd).zip(cy).zip(cs) {
+        if let (Ok(q4), Ok(d4), Ok(y4), Ok(s4)) = (
+            <&[f64; 4]>::try_from(q4),
+            <&[f64; 4]>::try_from(d4),
+            <&[f64; 4]>::try_from(y4),
+            <&[f64; 4]>::try_from(s4),
+        ) {
+            for l in 0..4 {
+                a0[l] += q4[l] * y4[l];
+                a1[l] += d4[l] * y4[l];
+                a2[l] += q4[l] * s4[l];
+            }
         }
     }
-    let tail = 4 * (n / 4);
-    let mut sums = acc.map(|a| a.iter().sum::<f64>());
-    for k in tail..n {
-        let (qk, dk, yk, sk) = (
-            q.get(k).copied().unwrap_or(0.0),
-            dq.get(k).copied().unwrap_or(0.0),
-            y.get(k).copied().unwrap_or(0.0),
-            dy.get(k).copied().unwrap_or(0.0),
-        );
+    let mut sums = [a0, a1, a2].map(|a| (a[0] + a[2]) + (a[1] + a[3]));
+    for (((qk, dk), yk), sk) in rq.iter().zip(rd).zip(ry).zip(rs) {
         sums[0] += qk * yk;
         sums[1] += dk * yk;
         sums[2] += qk * sk;

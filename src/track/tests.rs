@@ -984,25 +984,21 @@ fn wheel_run_on(
         fastener: Vec::with_capacity(steps),
         shifts: Vec::new(),
     };
-    let accel = |track: &mut SlabTrack,
-                 x: &[f64],
-                 v: &[f64],
-                 a: &mut [f64],
-                 position: f64|
-     -> (f64, f64) {
-        let r = track
-            .rail_at(&x[..dofs], &v[..dofs], RailSide::Left, position)
-            .unwrap();
-        let f = contact * (x[dofs] - r.vertical_displacement - profile(position));
-        track
-            .set_contact_loads(&[load(RailSide::Left, position, f)])
-            .unwrap();
-        track
-            .accelerations(0.0, &x[..dofs], &v[..dofs], &mut a[..dofs])
-            .unwrap();
-        a[dofs] = (weight - f) / mass;
-        (f, r.vertical_displacement)
-    };
+    let accel =
+        |track: &mut SlabTrack, x: &[f64], v: &[f64], a: &mut [f64], position: f64| -> (f64, f64) {
+            let r = track
+                .rail_at(&x[..dofs], &v[..dofs], RailSide::Left, position)
+                .unwrap();
+            let f = contact * (x[dofs] - r.vertical_displacement - profile(position));
+            track
+                .set_contact_loads(&[load(RailSide::Left, position, f)])
+                .unwrap();
+            track
+                .accelerations(0.0, &x[..dofs], &v[..dofs], &mut a[..dofs])
+                .unwrap();
+            a[dofs] = (weight - f) / mass;
+            (f, r.vertical_displacement)
+        };
     accel(&mut track, &x, &v, &mut a, start);
     let mut a_prev = a.clone();
     let (mut xn, mut vn, mut an) = (x.clone(), v.clone(), a.clone());
@@ -1432,7 +1428,9 @@ fn broadband_profile(x: f64) -> f64 {
         let lambda = shortest * (longest / shortest).powf(i as f64 / (count - 1) as f64);
         (lambda, lambda.powf(0.75))
     };
-    let total: f64 = (0..count).map(|i| 0.5 * amplitude(i).1.powi(2)).sum::<f64>();
+    let total: f64 = (0..count)
+        .map(|i| 0.5 * amplitude(i).1.powi(2))
+        .sum::<f64>();
     let scale = 1e-4 / total.sqrt();
     (0..count)
         .map(|i| {
@@ -1515,6 +1513,53 @@ fn convergence_of_what_users_look_at() {
                 s[2], 100.0 * (s[2] / r[2] - 1.0),
                 s[3], 100.0 * (s[3] / r[3] - 1.0),
             );
+        }
+    }
+}
+
+/// Window length (oracle: the same run in a 161-m window, N = 256, whose ends are 4× further
+/// away): a wheel at the car's outer-wheelset positions (+10 m, −10 m from the centre the window
+/// follows, the nearest any wheel comes to a window end: 7.6 m for the default 40.3-m window) at
+/// 300 km/h on smooth and on broadband-irregular track. Asserted for the default N = 64: RMS of
+/// the force fluctuation within 0.5 %, its peak within 2 %, RMS rail displacement under the
+/// wheel and peak fastener force within 0.5 % (measured: ≤ 0.09 %, ≤ 0.75 %, 0.00 %, ≤ 0.07 %).
+#[test]
+fn a_forty_metre_window_is_long_enough_for_the_outer_wheelsets() {
+    let steps = 14_000;
+    let settle = 6000;
+    let stats = |r: &WheelRun| {
+        let tail = &r.force[settle..];
+        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+        let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
+        let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+        let w = &r.rail[settle..];
+        let w_rms = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
+        let fast = r.fastener[settle..].iter().fold(0.0f64, |m, x| m.max(*x));
+        [rms, peak, w_rms, fast]
+    };
+    let default_n = TrackParams::default().window.support_count;
+    assert_eq!(default_n, 64);
+    for lead in [10.0, -10.0] {
+        for (name, profile) in [
+            ("smooth", &(|_: f64| 0.0) as &dyn Fn(f64) -> f64),
+            ("irregular", &broadband_profile),
+        ] {
+            let run = |n: usize| {
+                let p = params_with(n);
+                // The car centre starts half a pitch behind the window centre (just shifted).
+                let origin = 32.0 * 0.629 - lead - 0.5 * n as f64 * 0.629 + 0.5 * 8.0 * 0.629;
+                stats(&wheel_run_on(&p, origin, true, steps, profile, lead))
+            };
+            let (short, long) = (run(default_n), run(256));
+            let rel: Vec<f64> = short.iter().zip(&long).map(|(a, b)| a / b - 1.0).collect();
+            println!(
+                "lead {lead:+} m, {name}: 40-m vs 161-m window: force RMS {:+.3} %, peak {:+.3} %, rail RMS {:+.3} %, fastener max {:+.3} %",
+                100.0 * rel[0], 100.0 * rel[1], 100.0 * rel[2], 100.0 * rel[3]
+            );
+            assert!(rel[0].abs() < 5e-3, "{name} lead {lead}: RMS {rel:?}");
+            assert!(rel[1].abs() < 2e-2, "{name} lead {lead}: peak {rel:?}");
+            assert!(rel[2].abs() < 5e-3, "{name} lead {lead}: rail {rel:?}");
+            assert!(rel[3].abs() < 5e-3, "{name} lead {lead}: fastener {rel:?}");
         }
     }
 }
