@@ -266,6 +266,8 @@ pub struct SlabTrack {
     load_modes_at: Vec<f64>,
     point_sine: Vec<f64>,
     point_slope: Vec<f64>,
+    /// Local position [m] whose mode values `point_sine`, `point_slope` hold (NaN: none).
+    point_at: f64,
 }
 
 impl SlabTrack {
@@ -443,6 +445,7 @@ impl SlabTrack {
             slab_mode_combination: vec![0.0; counts.slab],
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
+            point_at: f64::NAN,
         })
     }
 
@@ -715,15 +718,19 @@ impl SlabTrack {
             self.counts.torsion,
         );
         let (vq, lq, tq) = (base, base + 2 * kv, base + 2 * kv + 2 * kl);
-        let norm = (2.0 / self.length).sqrt();
-        fill_modes(
-            PI * local / self.length,
-            norm,
-            &mut self.point_sine,
-            Some(&mut self.point_slope),
-        );
-        for (slope, a) in self.point_slope.iter_mut().zip(&self.wavenumber) {
-            *slope *= a;
+        // The two rails' contacts of one wheelset share a position: fill the modes once.
+        if self.point_at.to_bits() != local.to_bits() {
+            let norm = (2.0 / self.length).sqrt();
+            fill_modes(
+                PI * local / self.length,
+                norm,
+                &mut self.point_sine,
+                Some(&mut self.point_slope),
+            );
+            for (slope, a) in self.point_slope.iter_mut().zip(&self.wavenumber) {
+                *slope *= a;
+            }
+            self.point_at = local;
         }
         let (y, dy) = (&self.point_sine, &self.point_slope);
         let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
@@ -735,9 +742,9 @@ impl SlabTrack {
             let (q, dq) = field(lq, kl);
             dot3(q, dq, y, dy)
         };
-        let (t, dt, _) = {
+        let (t, dt) = {
             let (q, dq) = field(tq, kt);
-            dot3(q, dq, y, dy)
+            (dot(q, y), dot(dq, y))
         };
         Ok(RailPointState {
             vertical_displacement: w,
@@ -850,7 +857,9 @@ impl SlabTrack {
             let (ky, dy) = (fp.lateral_stiffness, fp.lateral_damping);
             let kly = kl.max(kt);
             if let Some(sy) = scratch.get_mut(..kly) {
-                sy.iter_mut().for_each(|e| *e = 0.0);
+                if let Some(beyond) = sy.get_mut(kl..) {
+                    beyond.iter_mut().for_each(|e| *e = 0.0);
+                }
                 for (((s, q), dq), w) in sy.iter_mut().zip(xqv).zip(vqv).zip(w) {
                     *s = w * (ky * q + dy * dq);
                 }
@@ -1610,12 +1619,15 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
 /// rounding drift stays ~1e-14.
 fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
+    // Lanes m = 0..8 hold mode m + 1: powers of e^{iα} (7 rotations, error ~1e-16 each).
+    let (s1, c1) = alpha.sin_cos();
     let mut base_s = [0.0; 8];
     let mut base_c = [0.0; 8];
-    for (m, (s, c)) in base_s.iter_mut().zip(base_c.iter_mut()).enumerate() {
-        let (sm, cm) = ((m + 1) as f64 * alpha).sin_cos();
+    let (mut sm, mut cm) = (s1, c1);
+    for (s, c) in base_s.iter_mut().zip(base_c.iter_mut()) {
         *s = norm * sm;
         *c = norm * cm;
+        (sm, cm) = (sm * c1 + cm * s1, cm * c1 - sm * s1);
     }
     let (s8, c8) = (8.0 * alpha).sin_cos();
     let (mut cur_s, mut cur_c) = (base_s, base_c);
