@@ -13,7 +13,8 @@
 //! units of a fixed reference kernel measured in the same run (Zhai on 6272 DOFs with a
 //! three-point stiffness stencil), a ratio that moves less with machine load than the µs.
 //! Each figure is the best of `VTCD_BENCH_REPEAT` runs (default 5). `VTCD_BENCH_PART=default`
-//! times only the default configuration (for `valgrind --tool=callgrind`).
+//! times only the default configuration (for `valgrind --tool=callgrind`), and
+//! `VTCD_BENCH_CONFIG=N,modes_per_support,cutoff_Hz` replaces it by another one.
 //! Only the public `SlabTrack` API is used, so the same file measures any version of the track.
 
 // Benchmark code, like tests, may unwrap: a failure here is a broken benchmark, not a model error.
@@ -237,7 +238,14 @@ fn main() {
     } else {
         1
     };
-    let defaults = TrackParams::default();
+    let mut defaults = TrackParams::default();
+    // VTCD_BENCH_CONFIG = "N,modes_per_support,cutoff_Hz" replaces the default configuration.
+    if let Ok(config) = std::env::var("VTCD_BENCH_CONFIG") {
+        let v: Vec<f64> = config.split(',').filter_map(|x| x.parse().ok()).collect();
+        if let [n, per_support, cutoff] = v[..] {
+            defaults = params(n as usize, per_support, cutoff);
+        }
+    }
     if std::env::var("VTCD_BENCH_PART").as_deref() == Ok("default") {
         let (us, _, _, _) = time_track(&defaults, repeat);
         println!("default: {us:.2} µs per substep");

@@ -60,6 +60,31 @@
 //! [`SlabTrack::window_shift_due`] with its centre position and, when due,
 //! [`SlabTrack::shift_window`] on the track's slices of X, V, A, A_{n−1} with its contacts. The
 //! stable step is [`SlabTrack::max_stable_step`] (1.34e-5 s for the defaults).
+//!
+//! # Cost per substep
+//!
+//! Measured with `benches/slab_track.rs` (one substep as the vehicle drives it: Zhai update of
+//! every track DOF, `evaluate_contacts` + `set_contact_loads` for 8 wheel–rail contacts moving
+//! at 300 km/h, `accelerations`), as callgrind instruction counts, which do not move with
+//! machine load (`VTCD_BENCH_PART=default VTCD_BENCH_CONFIG=N,floor,cutoff valgrind
+//! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000):
+//!
+//! | N (L)         | 2 kHz only (1.5/support) | 2.5/support | 4.5/support | 3 kHz only |
+//! |---------------|--------------------------|-------------|-------------|------------|
+//! | 64 (40.3 m)   | 203 k                    | 220 k       | **288 k**   | 237 k      |
+//! | 128 (80.5 m)  | 401 k                    | 435 k       | 570 k       | 469 k      |
+//! | 256 (161 m)   | 805 k                    | 872 k       | 1209 k      | 1016 k     |
+//!
+//! (the previous code at its default N = 128, 4.5/support: 935 k, 44 µs). A fit within 12 %:
+//! ≈ 1.76 k·N + 55·(DOFs) instructions, the first term the N log N transforms, the slab seats
+//! and the per-support work, the second the per-mode work (rail forces, pad folds, the 8
+//! contacts' O(K) sums). On this machine (2-core EPYC, SSE2 code) 1 k instructions ≈ 47 ns, so
+//! the default costs ≈ 14 µs per substep (best-of wall time 15.6 µs while shared), plus a window
+//! shift (2.1 ms, O(K²)) every 6038 substeps at 300 km/h, 0.35 µs amortised. Of the default's
+//! 288 k: `accelerations` 60 % (6 complex FFTs of length N 11 %, the DST packing around them
+//! 8 %, fold/unfold 6 %, rail internal forces + pad combinations + slab seats + wheel loads
+//! 32 %, M⁻¹ 3 %), `evaluate_contacts` 27 % (mode values 5 %, the fused field sums 15 %), the
+//! Zhai update 13 %.
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
