@@ -644,7 +644,7 @@
     <!-- 284 --><ScalarVariable name="motor4.traction_torque" valueReference="1633" causality="output" variability="continuous"
       description="Motor 4 torque applied (from the input or the characteristic)"><Real unit="N.m"/></ScalarVariable>
     <!-- 285 --><ScalarVariable name="track.window.support_count" valueReference="130" causality="parameter" variability="fixed"
-      description="Slab track: rail supports per rail in the moving window, a power of two and a multiple of 8 (one slab); 128: an 80.5 m window, at least 27 m (30 rail decay lengths) from every wheel to either end"><Integer start="128" min="16" max="1024"/></ScalarVariable>
+      description="Slab track: rail supports per rail in the moving window, a power of two and a multiple of 8 (one slab); 64: a 40.3 m window, at least 7.6 m (8 rail decay lengths) from every wheel to either end, where a 161 m window changes RMS and peak wheel-rail force by under 0.1 % and 0.8 % (track::params WindowParams)"><Integer start="64" min="16" max="1024"/></ScalarVariable>
     <!-- 286 --><ScalarVariable name="track.window.rail_cutoff_frequency" valueReference="131" causality="parameter" variability="fixed"
       description="Slab track: cut-off frequency of the rail modes (2 kHz: issue 5, above the pinned-pinned frequency near 1.1 kHz); each rail field keeps the larger of this count and track.window.modes_per_support times the support count"><Real unit="Hz" start="2000" min="100" max="20000"/></ScalarVariable>
     <!-- 287 --><ScalarVariable name="track.window.modes_per_support" valueReference="132" causality="parameter" variability="fixed"

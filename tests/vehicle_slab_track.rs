@@ -76,7 +76,8 @@ fn rms_about_mean(x: &[f64]) -> f64 {
 }
 
 /// The XML makes the slab track the default and `model.track_dof_count` reports the track's
-/// coordinates: 2 rails × (2·576 + 2·576 + 576) rail modes + 16 slabs × (30 + 2) = 6272.
+/// coordinates: 2 rails × (2·288 + 2·288 + 288) rail modes + 8 slabs × (30 + 2) = 3136 at the
+/// default 64-support window.
 #[test]
 fn slab_is_the_default_and_reports_its_dofs() {
     let vars = VariableStore::new(&DESCRIPTION);
@@ -244,60 +245,86 @@ fn record(run: &mut Run, steps: usize, h: f64) -> (Vec<f64>, Vec<f64>) {
     (force, origin)
 }
 
-/// Oracle: a second window. On smooth track at 300 km/h the 80.5 m window (128 supports)
-/// moves one slab pitch at t = 30 and 90 ms; a 161 m window (256 supports, twice the modes)
-/// sees the same physical track, and its shifts re-project a different modal basis. A shift
-/// that disturbed the wheel (a spurious impact) would show as (a) a difference between the two
-/// force histories, and (b) a step in the force across the shift. Measured: |ΔF| between the
-/// windows stays below 10 N (the support-passing oscillation is ±1.1 kN), and no force
-/// increment across a shift exceeds the largest increment elsewhere. Printed: mean and RMS of
-/// the force over the slab-passing period between the two shifts in both windows.
+/// Oracle: a second window. On smooth track at 300 km/h the window moves one slab pitch at
+/// t = 30 and 90 ms; a 161 m window (256 supports, more modes) sees the same physical track, and
+/// its shifts re-project a different modal basis. A shift that disturbed the wheel (a spurious
+/// impact) would show as (a) a difference between the force histories, and (b) a step in the
+/// force across the shift. Checked for two windows against the 161 m one:
+/// - an 80.5 m window (128 supports), whose ends are ≥ 27 m from every wheel: |ΔF| stays below
+///   10 N at every step (the support-passing oscillation is ±1.1 kN);
+/// - the default 40.3 m window (64 supports, ≥ 7.6 m from a wheel to an end): the mean and RMS of
+///   the force over the slab-passing period between the two shifts (the statistics issue 5 asks
+///   about) agree within 0.01 % and 0.5 % (the window-length bound of
+///   `track::tests::a_forty_metre_window_is_long_enough_for_the_outer_wheelsets`); pointwise it
+///   differs by ≈ 30 N, the shorter window's end effect, printed.
+///
+/// In both, no force increment across a shift exceeds the largest increment elsewhere.
 #[test]
 fn window_shift_leaves_the_wheel_rail_force_unchanged_on_smooth_track() {
     let h = 1e-4;
     let steps = 1000;
     let smooth = [(vr::IRREGULARITY_SOURCE, SMOOTH)];
-    let mut a = Run::new(&[(vr::VEHICLE_SPEED_START, V300)], &smooth);
-    let (fa, origin) = record(&mut a, steps, h);
-    let mut b = Run::new(
-        &[(vr::VEHICLE_SPEED_START, V300)],
-        &[smooth[0], (vr::TRACK_WINDOW_SUPPORT_COUNT, 256)],
-    );
-    let (fb, _) = record(&mut b, steps, h);
-    let shifts: Vec<usize> = (1..steps).filter(|&i| origin[i] != origin[i - 1]).collect();
-    println!(
-        "window shifts after steps {shifts:?} (t = {:?} s)",
-        shifts
-            .iter()
-            .map(|&i| (i + 1) as f64 * h)
-            .collect::<Vec<_>>()
-    );
-    assert_eq!(shifts.len(), 2);
-    let difference = fa
-        .iter()
-        .zip(&fb)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
-    let increment = |i: usize| (fa[i] - fa[i - 1]).abs();
-    let elsewhere = (1..steps)
-        .filter(|i| !shifts.contains(i))
-        .map(increment)
-        .fold(0.0, f64::max);
-    let at_shifts = shifts.iter().map(|&i| increment(i)).fold(0.0, f64::max);
-    // Between the two shifts lies exactly one slab-passing period: its statistics in both
-    // windows.
-    let (s1, s2) = (shifts[0], shifts[1]);
+    let run = |supports: i32| {
+        let mut r = Run::new(
+            &[(vr::VEHICLE_SPEED_START, V300)],
+            &[smooth[0], (vr::TRACK_WINDOW_SUPPORT_COUNT, supports)],
+        );
+        record(&mut r, steps, h)
+    };
+    let (reference, _) = run(256);
     let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
-    let (ma, mb) = (mean(&fa[s1..s2]), mean(&fb[s1..s2]));
-    let (ra, rb) = (rms_about_mean(&fa[s1..s2]), rms_about_mean(&fb[s1..s2]));
-    println!(
-        "max |F(80 m window) - F(161 m window)| = {difference:.2} N; force increment per 0.1 ms: across a shift {at_shifts:.1} N, elsewhere up to {elsewhere:.1} N"
-    );
-    println!(
-        "between the shifts (one slab pitch): mean {ma:.2} / {mb:.2} N, RMS {ra:.2} / {rb:.2} N (80 m / 161 m window)"
-    );
-    assert!(difference < 10.0, "{difference}");
-    assert!(at_shifts <= elsewhere, "{at_shifts} vs {elsewhere}");
+    for (supports, pointwise_limit) in [(128, Some(10.0)), (64, None)] {
+        let (fa, origin) = run(supports);
+        let shifts: Vec<usize> = (1..steps).filter(|&i| origin[i] != origin[i - 1]).collect();
+        println!(
+            "{supports} supports: window shifts after steps {shifts:?} (t = {:?} s)",
+            shifts
+                .iter()
+                .map(|&i| (i + 1) as f64 * h)
+                .collect::<Vec<_>>()
+        );
+        assert_eq!(shifts.len(), 2);
+        let difference = fa
+            .iter()
+            .zip(&reference)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        let increment = |i: usize| (fa[i] - fa[i - 1]).abs();
+        let elsewhere = (1..steps)
+            .filter(|i| !shifts.contains(i))
+            .map(increment)
+            .fold(0.0, f64::max);
+        let at_shifts = shifts.iter().map(|&i| increment(i)).fold(0.0, f64::max);
+        // Between the two shifts lies exactly one slab-passing period: its statistics in both
+        // windows.
+        let (s1, s2) = (shifts[0], shifts[1]);
+        let (ma, mb) = (mean(&fa[s1..s2]), mean(&reference[s1..s2]));
+        let (ra, rb) = (
+            rms_about_mean(&fa[s1..s2]),
+            rms_about_mean(&reference[s1..s2]),
+        );
+        println!(
+            "{supports} supports: max |F - F(161 m window)| = {difference:.2} N; force increment per 0.1 ms: across a shift {at_shifts:.1} N, elsewhere up to {elsewhere:.1} N"
+        );
+        println!(
+            "{supports} supports: between the shifts (one slab pitch): mean {ma:.2} / {mb:.2} N, RMS {ra:.2} / {rb:.2} N (this / 161 m window)"
+        );
+        if let Some(limit) = pointwise_limit {
+            assert!(difference < limit, "{supports} supports: {difference}");
+        }
+        assert!(
+            (ma - mb).abs() < 1e-4 * mb,
+            "{supports} supports: mean {ma} vs {mb}"
+        );
+        assert!(
+            (ra - rb).abs() < 5e-3 * rb,
+            "{supports} supports: RMS {ra} vs {rb}"
+        );
+        assert!(
+            at_shifts <= elsewhere,
+            "{supports} supports: {at_shifts} vs {elsewhere}"
+        );
+    }
 }
 
 /// Oracle: the static equilibrium includes the track's deflection, so the car starting on

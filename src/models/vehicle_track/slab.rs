@@ -354,9 +354,9 @@ impl TryFrom<SlabSnapshot> for SlabCoupling {
     type Error = String;
     fn try_from(s: SlabSnapshot) -> Result<Self, String> {
         let mut track = SlabTrack::new(&s.params, s.origin).map_err(|e| e.to_string())?;
-        // SlabTrack bounds its contact loads by its load vector's capacity, which a clone
-        // (fmi2SetFMUstate copies the deserialized model) cuts to the length: store the eight
-        // loads now so that every clone keeps room for them (they are replaced every substep).
+        // The restored track holds the saved loads too (the next substep replaces them), so that
+        // it is the saved track in every field, and its load vector has room for them in every
+        // clone fmi2SetFMUstate makes.
         if s.committed
             .iter()
             .all(|l| (s.origin..=s.origin + track.window_length()).contains(&l.position))
