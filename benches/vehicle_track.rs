@@ -1,6 +1,8 @@
 //! Real-time factor of VehicleTrack (issue 5): the car on the slab track at Δt = 1e-5 s, the
 //! split of the time between car and track, and the rigid-track car as the baseline measured
 //! in the same run. Run with `cargo bench --bench vehicle_track` (0.2 s simulated per case).
+//! `VTCD_BENCH_SIMULATED` [s] changes the simulated time and `VTCD_BENCH_SUPPORTS` (e.g. `64`)
+//! runs only that window, for profiling under `valgrind --tool=callgrind`.
 //!
 //! The split: the rigid-track run is the car's own cost (its 91 coordinates, contact, drive
 //! units); the slab run's surplus over it is the track's (its Zhai update, the eight contact
@@ -51,18 +53,28 @@ fn seconds_per_second(track_model: i32, support_count: i32, simulated: f64) -> (
 }
 
 fn main() {
-    let simulated = 0.2;
-    let (rigid, _) = seconds_per_second(1, 128, simulated);
+    let simulated = std::env::var("VTCD_BENCH_SIMULATED")
+        .ok()
+        .and_then(|s| s.parse::<f64>().ok())
+        .unwrap_or(0.2);
+    let windows: Vec<i32> = match std::env::var("VTCD_BENCH_SUPPORTS") {
+        Ok(s) => s.split(',').filter_map(|n| n.trim().parse().ok()).collect(),
+        Err(_) => vec![64, 128, 256],
+    };
+    let default_supports = VariableStore::new(&DESCRIPTION)
+        .integer(vr::TRACK_WINDOW_SUPPORT_COUNT)
+        .unwrap();
+    let (rigid, _) = seconds_per_second(1, default_supports, simulated);
     println!(
         "rigid track: {rigid:.3} s per simulated s, real-time factor {:.3}",
         1.0 / rigid
     );
-    for n in [64, 128, 256] {
+    for n in windows {
         let (slab, dofs) = seconds_per_second(2, n, simulated);
         let track = slab - rigid;
         println!(
             "slab track, {n} supports ({dofs} track DOFs{}): {slab:.3} s per simulated s, real-time factor {:.3} (target 0.5); {:.2}x the rigid-track car; time split car {:.0} % / track {:.0} %",
-            if n == 128 { ", the default" } else { "" },
+            if n == default_supports { ", the default" } else { "" },
             1.0 / slab,
             slab / rigid,
             100.0 * rigid / slab,
