@@ -12,14 +12,16 @@
 //! deflection (radial clearance + 10 µm, mostly towards +Z, axial 5 µm) while the cage turns
 //! by 1e-3 rad per call, in ns per call with the number of loaded elements. Only the public
 //! `evaluate` is used, so the same file measures any version of the bearing module.
-//! `VTCD_BENCH_PART=model` or `=bearings` runs only that part (for `perf stat`).
+//! `VTCD_BENCH_PART=model` or `=bearings` runs only that part (for `perf stat` or callgrind);
+//! `=parts` times one bearing evaluation's pieces apart (the cage rotation's sin_cos, and the
+//! evaluation with the rotation precomputed).
 
 // Benchmark code, like tests, may unwrap: a failure here is a broken benchmark, not a model error.
 #![allow(clippy::unwrap_used)]
 
 use std::hint::black_box;
 use std::time::Instant;
-use vtcd::bearing::{default_drive_unit_bearings, RingDeflection, RollingBearing};
+use vtcd::bearing::{default_drive_unit_bearings, CageRotation, RingDeflection, RollingBearing};
 use vtcd::fmi::model::{InstanceContext, Model};
 use vtcd::fmi::store::VariableStore;
 use vtcd::generated::gear_bearing::{vr, DESCRIPTION};
@@ -133,6 +135,55 @@ fn bearings(repeat: usize) {
     println!("bearings 1-5 evaluated one by one: {:.1} ns", total * 1e9);
 }
 
+/// Rotations per table of the `parts` measurement (cycled through, so the sines are computed
+/// outside the timed loop).
+const ROTATIONS: usize = 1024;
+
+/// The pieces of one bearing evaluation timed apart: `CageRotation::new` (one sin_cos) at cage
+/// angles 0 … 200 rad, and `evaluate_rotated` with precomputed rotations, in ns per call.
+fn parts(repeat: usize) {
+    let sines = best_of(repeat, || {
+        let start = Instant::now();
+        let mut sum = 0.0;
+        for k in 0..BEARING_CALLS {
+            let rotation = CageRotation::new(black_box(k as f64 * 1e-3));
+            sum += rotation.sin + rotation.cos;
+        }
+        black_box(sum);
+        start.elapsed().as_secs_f64() / BEARING_CALLS as f64
+    });
+    println!("CageRotation::new: {:.1} ns", sines * 1e9);
+    let rotations: Vec<CageRotation> = (0..ROTATIONS)
+        .map(|k| CageRotation::new(k as f64 * 1e-3))
+        .collect();
+    for (k, geometry) in default_drive_unit_bearings().iter().enumerate() {
+        let bearing = RollingBearing::new(geometry).unwrap();
+        let radial = geometry.radial_clearance + 10e-6;
+        let deflection = RingDeflection {
+            dx: 0.3 * radial,
+            dy: 5e-6,
+            dz: 0.95 * radial,
+        };
+        let best = best_of(repeat, || {
+            let start = Instant::now();
+            let mut sum = 0.0;
+            for k in 0..BEARING_CALLS {
+                let rotation = &rotations[k % ROTATIONS];
+                sum += bearing
+                    .evaluate_rotated(black_box(&deflection), rotation)
+                    .force[2];
+            }
+            black_box(sum);
+            start.elapsed().as_secs_f64() / BEARING_CALLS as f64
+        });
+        println!(
+            "bearing {} evaluate_rotated (rotation precomputed): {:.1} ns",
+            k + 1,
+            best * 1e9
+        );
+    }
+}
+
 fn best_of(repeat: usize, f: impl Fn() -> f64) -> f64 {
     (0..repeat).map(|_| f()).fold(f64::INFINITY, f64::min)
 }
@@ -160,6 +211,7 @@ fn main() {
             return;
         }
         Ok("bearings") => return bearings(repeat),
+        Ok("parts") => return parts(repeat),
         _ => {}
     }
     let substeps = SIMULATED / SUBSTEP;

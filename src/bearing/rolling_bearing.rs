@@ -82,10 +82,11 @@ pub struct CageRotation {
 }
 
 impl CageRotation {
-    /// The rotation by θ_c [rad] (one `sin_cos`).
+    /// The rotation by θ_c [rad] (one [`crate::mechanics::sin_cos`], within about one ulp of
+    /// `f64::sin_cos` and about three times cheaper).
     #[inline]
     pub fn new(angle: f64) -> Self {
-        let (sin, cos) = angle.sin_cos();
+        let (sin, cos) = crate::mechanics::sin_cos(angle);
         CageRotation { angle, sin, cos }
     }
 }

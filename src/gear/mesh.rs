@@ -275,9 +275,10 @@ impl HelicalGearMesh {
     }
 
     /// k_m(φ_m) = k_0 + Σ [a_s·cos(s·φ_m) + b_s·sin(s·φ_m)] [N/m] at mesh phase `mesh_phase`
-    /// φ_m = z_p·θ_p [rad]. One sin_cos; higher harmonics by angle addition.
+    /// φ_m = z_p·θ_p [rad]. One [`crate::mechanics::sin_cos`]; higher harmonics by angle
+    /// addition.
     pub fn mesh_stiffness(&self, mesh_phase: f64) -> f64 {
-        let (sin1, cos1) = mesh_phase.sin_cos();
+        let (sin1, cos1) = crate::mechanics::sin_cos(mesh_phase);
         let (mut sin_s, mut cos_s) = (sin1, cos1);
         let mut k = self.mean_stiffness;
         for &(a, b) in &self.harmonics {

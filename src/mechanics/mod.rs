@@ -7,6 +7,9 @@
 //! u = t + θ × r with θ = (φ, β, ψ), and a force F applied at r adds F to the translations and
 //! r × F to the rotations (the transpose of the same map, so elastic elements stay conservative).
 
+mod angle;
+pub use angle::sin_cos;
+
 /// Index of X in a 6-vector of body coordinates.
 pub const X: usize = 0;
 /// Index of Y.
