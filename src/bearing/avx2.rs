@@ -5,7 +5,8 @@
 //! `_CMP_GE_OQ`), selects (blend) and bit manipulations, in the same order, so each lane's
 //! result is bit-identical to the scalar code (tested). `_mm256_max_pd(a, b)` is
 //! `if a > b { a } else { b }`, the portable select. All functions require AVX2 and FMA
-//! (`#[target_feature]`), which the caller has detected; none uses a raw pointer.
+//! (`#[target_feature]`), which the caller has detected; the only raw pointer is that of the
+//! four-element array read by [`load`].
 
 #![cfg(target_arch = "x86_64")]
 
@@ -16,11 +17,14 @@ use super::stiffness::{
 };
 use std::arch::x86_64::*;
 
-/// Four f64 from an array (a load; safe, no pointer).
+/// Four f64 from an array (one unaligned load; `_mm256_set_pd` of the four elements compiled
+/// to a permute-and-blend sequence here).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn load(x: &[f64; LANES]) -> __m256d {
-    _mm256_set_pd(x[3], x[2], x[1], x[0])
+    // SAFETY: `x` is a reference to four contiguous, initialized f64 (32 bytes), exactly what
+    // the unaligned load reads.
+    unsafe { _mm256_loadu_pd(x.as_ptr()) }
 }
 
 /// All four lanes of `v`.
@@ -142,120 +146,191 @@ fn largest(v: __m256d) -> f64 {
     x0.max(x1).max(x2.max(x3))
 }
 
+/// Running sums of the single-row loop.
+struct SingleRowSums {
+    total: __m256d,
+    total_cos: __m256d,
+    total_sin: __m256d,
+    max_force: __m256d,
+    loaded: u32,
+}
+
+/// [`super::rolling_bearing::single_row_lanes`]'s chunk on AVX2 (`weight` only for the last).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn single_row_chunk(
+    sums: &mut SingleRowSums,
+    cos: &[f64; LANES],
+    sin: &[f64; LANES],
+    weight: Option<&[f64; LANES]>,
+    input: &LaneInput,
+) {
+    let zero = _mm256_setzero_pd();
+    let (cos, sin) = (load(cos), load(sin));
+    let overlap = _mm256_add_pd(
+        _mm256_add_pd(
+            _mm256_mul_pd(splat(input.along), cos),
+            _mm256_mul_pd(splat(input.across), sin),
+        ),
+        splat(input.offset),
+    );
+    let mut contact = _mm256_cmp_pd::<_CMP_GT_OQ>(overlap, zero);
+    if let Some(weight) = weight {
+        contact = _mm256_and_pd(contact, _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero));
+    }
+    let mask = _mm256_movemask_pd(contact);
+    if mask == 0 {
+        return;
+    }
+    // `if overlap > floor { overlap } else { floor }`, as the portable loop.
+    let x = _mm256_max_pd(overlap, splat(NINTH_ROOT_LANE_MIN));
+    let force = _mm256_and_pd(
+        contact,
+        _mm256_mul_pd(splat(input.stiffness), _mm256_mul_pd(overlap, ninth_root(x))),
+    );
+    sums.total = _mm256_add_pd(sums.total, force);
+    sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
+    sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
+    sums.max_force = _mm256_max_pd(force, sums.max_force);
+    sums.loaded += (mask as u32).count_ones();
+}
+
 /// [`super::rolling_bearing::single_row_lanes`] on AVX2.
 #[target_feature(enable = "avx2,fma")]
 pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let zero = _mm256_setzero_pd();
-    let (u, w) = (splat(input.u), splat(input.w));
-    let clearance = splat(input.clearance);
-    let cos_alpha = splat(input.cos_contact_angle);
-    let axial = splat(input.axial_overlap);
-    let stiffness = splat(input.stiffness);
-    let floor = splat(NINTH_ROOT_LANE_MIN);
-    let one = splat(1.0);
-    let (mut total, mut total_cos, mut total_sin, mut max_force) = (zero, zero, zero, zero);
-    let mut loaded = 0u32;
-    for ((cos, sin), weight) in lanes.cos.iter().zip(&lanes.sin).zip(&lanes.weight) {
-        let (cos, sin) = (load(cos), load(sin));
-        let radial = _mm256_sub_pd(
-            _mm256_add_pd(_mm256_mul_pd(u, cos), _mm256_mul_pd(w, sin)),
-            clearance,
-        );
-        let overlap = _mm256_add_pd(_mm256_mul_pd(radial, cos_alpha), axial);
-        let contact = _mm256_and_pd(
-            _mm256_cmp_pd::<_CMP_GT_OQ>(overlap, zero),
-            _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero),
-        );
-        let mask = _mm256_movemask_pd(contact);
-        if mask == 0 {
-            continue;
-        }
-        let floored = select(_mm256_cmp_pd::<_CMP_GT_OQ>(overlap, floor), overlap, floor);
-        let x = select(contact, floored, one);
-        let force = _mm256_and_pd(
-            contact,
-            _mm256_mul_pd(stiffness, _mm256_mul_pd(overlap, ninth_root(x))),
-        );
-        total = _mm256_add_pd(total, force);
-        total_cos = _mm256_add_pd(total_cos, _mm256_mul_pd(force, cos));
-        total_sin = _mm256_add_pd(total_sin, _mm256_mul_pd(force, sin));
-        max_force = _mm256_max_pd(force, max_force);
-        loaded += (mask as u32).count_ones();
+    let mut sums = SingleRowSums {
+        total: zero,
+        total_cos: zero,
+        total_sin: zero,
+        max_force: zero,
+        loaded: 0,
+    };
+    let full = lanes.full_chunks;
+    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
+        single_row_chunk(&mut sums, cos, sin, None, input);
+    }
+    if let (Some(cos), Some(sin), Some(weight)) =
+        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
+    {
+        single_row_chunk(&mut sums, cos, sin, Some(weight), input);
     }
     LaneTotals {
-        total: sum(total),
-        total_cos: sum(total_cos),
-        total_sin: sum(total_sin),
-        max_force: largest(max_force),
-        loaded: loaded as usize,
+        total: sum(sums.total),
+        total_cos: sum(sums.total_cos),
+        total_sin: sum(sums.total_sin),
+        max_force: largest(sums.max_force),
+        loaded: sums.loaded as usize,
         ..LaneTotals::default()
     }
+}
+
+/// Running sums of the FPCB loop.
+struct FourPointSums {
+    total_cos: __m256d,
+    total_sin: __m256d,
+    axial: __m256d,
+    axial_cos: __m256d,
+    axial_sin: __m256d,
+    max_force: __m256d,
+    loaded: u32,
+}
+
+/// [`super::rolling_bearing::four_point_lanes`]'s chunk on AVX2 (`weight` only for the last).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn four_point_chunk(
+    sums: &mut FourPointSums,
+    cos: &[f64; LANES],
+    sin: &[f64; LANES],
+    weight: Option<&[f64; LANES]>,
+    input: &LaneInput,
+) {
+    let zero = _mm256_setzero_pd();
+    let (cos, sin) = (load(cos), load(sin));
+    let radial = _mm256_add_pd(
+        _mm256_add_pd(
+            _mm256_mul_pd(splat(input.along), cos),
+            _mm256_mul_pd(splat(input.across), sin),
+        ),
+        splat(input.offset),
+    );
+    let deepest = _mm256_add_pd(radial, splat(input.axial_overlap.abs()));
+    let mut any = _mm256_cmp_pd::<_CMP_GT_OQ>(deepest, zero);
+    // All ones where the lane is a real element.
+    let real = match weight {
+        Some(weight) => _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero),
+        None => _mm256_castsi256_pd(_mm256_set1_epi64x(-1)),
+    };
+    if weight.is_some() {
+        any = _mm256_and_pd(any, real);
+    }
+    if _mm256_movemask_pd(any) == 0 {
+        return;
+    }
+    let axial = splat(input.axial_overlap);
+    let overlap_positive = _mm256_add_pd(radial, axial);
+    let overlap_negative = _mm256_sub_pd(radial, axial);
+    let mut contact_positive = _mm256_cmp_pd::<_CMP_GT_OQ>(overlap_positive, zero);
+    let mut contact_negative = _mm256_cmp_pd::<_CMP_GT_OQ>(overlap_negative, zero);
+    if weight.is_some() {
+        contact_positive = _mm256_and_pd(contact_positive, real);
+        contact_negative = _mm256_and_pd(contact_negative, real);
+    }
+    let x_positive = _mm256_and_pd(contact_positive, overlap_positive);
+    let x_negative = _mm256_and_pd(contact_negative, overlap_negative);
+    let stiffness = splat(input.stiffness);
+    let force_positive = _mm256_mul_pd(
+        stiffness,
+        _mm256_mul_pd(x_positive, _mm256_sqrt_pd(x_positive)),
+    );
+    let force_negative = _mm256_mul_pd(
+        stiffness,
+        _mm256_mul_pd(x_negative, _mm256_sqrt_pd(x_negative)),
+    );
+    let both = _mm256_add_pd(force_positive, force_negative);
+    let difference = _mm256_sub_pd(force_positive, force_negative);
+    sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(both, cos));
+    sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(both, sin));
+    sums.axial = _mm256_add_pd(sums.axial, difference);
+    sums.axial_cos = _mm256_add_pd(sums.axial_cos, _mm256_mul_pd(difference, cos));
+    sums.axial_sin = _mm256_add_pd(sums.axial_sin, _mm256_mul_pd(difference, sin));
+    let larger = _mm256_max_pd(force_positive, force_negative);
+    sums.max_force = _mm256_max_pd(larger, sums.max_force);
+    let either = _mm256_or_pd(contact_positive, contact_negative);
+    sums.loaded += (_mm256_movemask_pd(either) as u32).count_ones();
 }
 
 /// [`super::rolling_bearing::four_point_lanes`] on AVX2.
 #[target_feature(enable = "avx2,fma")]
 pub(super) fn four_point(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let zero = _mm256_setzero_pd();
-    let (u, w) = (splat(input.u), splat(input.w));
-    let clearance = splat(input.clearance);
-    let cos_alpha = splat(input.cos_contact_angle);
-    let axial = splat(input.axial_overlap);
-    let axial_size = splat(input.axial_overlap.abs());
-    let stiffness = splat(input.stiffness);
-    let (mut total_cos, mut total_sin, mut axial_sum) = (zero, zero, zero);
-    let (mut axial_cos, mut axial_sin, mut max_force) = (zero, zero, zero);
-    let mut loaded = 0u32;
-    for ((cos, sin), weight) in lanes.cos.iter().zip(&lanes.sin).zip(&lanes.weight) {
-        let (cos, sin) = (load(cos), load(sin));
-        let radial = _mm256_mul_pd(
-            _mm256_sub_pd(
-                _mm256_add_pd(_mm256_mul_pd(u, cos), _mm256_mul_pd(w, sin)),
-                clearance,
-            ),
-            cos_alpha,
-        );
-        let real = _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero);
-        let deepest = _mm256_add_pd(radial, axial_size);
-        let any = _mm256_and_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(deepest, zero), real);
-        if _mm256_movemask_pd(any) == 0 {
-            continue;
-        }
-        let overlap_positive = _mm256_add_pd(radial, axial);
-        let overlap_negative = _mm256_sub_pd(radial, axial);
-        let contact_positive =
-            _mm256_and_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(overlap_positive, zero), real);
-        let contact_negative =
-            _mm256_and_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(overlap_negative, zero), real);
-        let x_positive = _mm256_and_pd(contact_positive, overlap_positive);
-        let x_negative = _mm256_and_pd(contact_negative, overlap_negative);
-        let force_positive = _mm256_mul_pd(
-            stiffness,
-            _mm256_mul_pd(x_positive, _mm256_sqrt_pd(x_positive)),
-        );
-        let force_negative = _mm256_mul_pd(
-            stiffness,
-            _mm256_mul_pd(x_negative, _mm256_sqrt_pd(x_negative)),
-        );
-        let both = _mm256_add_pd(force_positive, force_negative);
-        let difference = _mm256_sub_pd(force_positive, force_negative);
-        total_cos = _mm256_add_pd(total_cos, _mm256_mul_pd(both, cos));
-        total_sin = _mm256_add_pd(total_sin, _mm256_mul_pd(both, sin));
-        axial_sum = _mm256_add_pd(axial_sum, difference);
-        axial_cos = _mm256_add_pd(axial_cos, _mm256_mul_pd(difference, cos));
-        axial_sin = _mm256_add_pd(axial_sin, _mm256_mul_pd(difference, sin));
-        let larger = _mm256_max_pd(force_positive, force_negative);
-        max_force = _mm256_max_pd(larger, max_force);
-        let either = _mm256_or_pd(contact_positive, contact_negative);
-        loaded += (_mm256_movemask_pd(either) as u32).count_ones();
+    let mut sums = FourPointSums {
+        total_cos: zero,
+        total_sin: zero,
+        axial: zero,
+        axial_cos: zero,
+        axial_sin: zero,
+        max_force: zero,
+        loaded: 0,
+    };
+    let full = lanes.full_chunks;
+    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
+        four_point_chunk(&mut sums, cos, sin, None, input);
+    }
+    if let (Some(cos), Some(sin), Some(weight)) =
+        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
+    {
+        four_point_chunk(&mut sums, cos, sin, Some(weight), input);
     }
     LaneTotals {
-        total_cos: sum(total_cos),
-        total_sin: sum(total_sin),
-        axial: sum(axial_sum),
-        axial_cos: sum(axial_cos),
-        axial_sin: sum(axial_sin),
-        max_force: largest(max_force),
-        loaded: loaded as usize,
+        total_cos: sum(sums.total_cos),
+        total_sin: sum(sums.total_sin),
+        axial: sum(sums.axial),
+        axial_cos: sum(sums.axial_cos),
+        axial_sin: sum(sums.axial_sin),
+        max_force: largest(sums.max_force),
+        loaded: sums.loaded as usize,
         ..LaneTotals::default()
     }
 }

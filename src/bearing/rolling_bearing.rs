@@ -95,13 +95,16 @@ impl CageRotation {
 pub(super) const LANES: usize = 4;
 
 /// The cage phases in structure-of-arrays form, padded to whole chunks of [`LANES`]: padding
-/// lanes have weight 0 (and cos = sin = 0), real elements weight 1. Derived from `phases`,
-/// never serialized.
+/// lanes have weight 0 (and cos = sin = 0), real elements weight 1. Only the last chunk can
+/// hold padding: the loops take the first `full_chunks` without a weight test and the weight
+/// of the rest. Derived from `phases`, never serialized.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(super) struct PhaseLanes {
     pub(super) cos: Vec<[f64; LANES]>,
     pub(super) sin: Vec<[f64; LANES]>,
     pub(super) weight: Vec<[f64; LANES]>,
+    /// Chunks with four real elements, ⌊Z/4⌋.
+    pub(super) full_chunks: usize,
 }
 
 impl PhaseLanes {
@@ -111,6 +114,7 @@ impl PhaseLanes {
             cos: vec![[0.0; LANES]; chunks],
             sin: vec![[0.0; LANES]; chunks],
             weight: vec![[0.0; LANES]; chunks],
+            full_chunks: phases.len() / LANES,
         };
         for (j, &(cos, sin)) in phases.iter().enumerate() {
             let (chunk, lane) = (j / LANES, j % LANES);
@@ -428,19 +432,16 @@ impl RollingBearing {
             return sums;
         }
         let frame = CageFrame::new(deflection, rotation);
-        let input = LaneInput {
-            u: frame.u,
-            w: frame.w,
-            clearance: self.radial_clearance,
-            cos_contact_angle: self.cos_contact_angle,
+        let input = LaneInput::new(
+            &frame,
+            self.radial_clearance,
+            self.cos_contact_angle,
             axial_overlap,
-            stiffness: self.contact_stiffness,
-        };
-        // The lane-wise ninth root covers overlaps up to 1e300 m; the largest overlap of any
-        // roller is at most (|u| + |w|)·cos α + |s·d_y·sin α| (cos α ≤ 1, g ≥ 0).
-        let largest =
-            (input.u.abs() + input.w.abs()) * input.cos_contact_angle + axial_overlap.abs();
-        let (total, total_cos, total_sin) = if largest > NINTH_ROOT_LANE_MAX {
+            0.0,
+            self.contact_stiffness,
+        );
+        // The lane-wise ninth root covers overlaps up to 1e300 m.
+        let (total, total_cos, total_sin) = if input.largest_overlap() > NINTH_ROOT_LANE_MAX {
             self.single_row_scalar(&input, &mut sums)
         } else {
             let lanes = kernel.single_row(&self.lanes, &input);
@@ -481,8 +482,7 @@ impl RollingBearing {
     fn single_row_scalar(&self, input: &LaneInput, sums: &mut ElementSums) -> (f64, f64, f64) {
         let (mut total, mut total_cos, mut total_sin) = (0.0, 0.0, 0.0);
         for &(cos, sin) in &self.phases {
-            let radial = input.u * cos + input.w * sin - input.clearance;
-            let overlap = radial * input.cos_contact_angle + input.axial_overlap;
+            let overlap = (input.along * cos + input.across * sin) + input.offset;
             if overlap > 0.0 {
                 let force = input.stiffness * roller_power_law(overlap);
                 total += force;
@@ -509,14 +509,14 @@ impl RollingBearing {
             return sums;
         }
         let frame = CageFrame::new(deflection, rotation);
-        let input = LaneInput {
-            u: frame.u,
-            w: frame.w,
-            clearance: self.radial_clearance,
-            cos_contact_angle: self.cos_contact_angle,
+        let input = LaneInput::new(
+            &frame,
+            self.radial_clearance,
+            self.cos_contact_angle,
+            0.0,
             axial_overlap,
-            stiffness: self.contact_stiffness,
-        };
+            self.contact_stiffness,
+        );
         let lanes = kernel.four_point(&self.lanes, &input);
         sums.axial = lanes.axial;
         sums.max_force = lanes.max_force;
@@ -646,20 +646,49 @@ impl CageFrame {
     }
 }
 
-/// The per-evaluation constants of the element loop (cage frame, SI).
+/// The per-evaluation constants of the element loop (cage frame, SI): the overlap of element j
+/// is δ_j = (U·cos φ_j + W·sin φ_j) + c (single row), and δ_j± = ((U·cos φ_j + W·sin φ_j) + c)
+/// ± a for the two directions of the FPCB.
 pub(super) struct LaneInput {
-    /// u = d·(cos θ_c, sin θ_c) [m].
-    pub(super) u: f64,
-    /// w = d·(−sin θ_c, cos θ_c) [m].
-    pub(super) w: f64,
-    /// g, radial clearance [m].
-    pub(super) clearance: f64,
-    /// cos α [-].
-    pub(super) cos_contact_angle: f64,
-    /// The axial part of the overlap, s·d_y·sin α (single row) or d_y·sin α (FPCB) [m].
+    /// U = u·cos α with u = d·(cos θ_c, sin θ_c) [m].
+    pub(super) along: f64,
+    /// W = w·cos α with w = d·(−sin θ_c, cos θ_c) [m].
+    pub(super) across: f64,
+    /// c = s·d_y·sin α − g·cos α (single row) or −g·cos α (FPCB) [m].
+    pub(super) offset: f64,
+    /// a = d_y·sin α (FPCB; 0 for a single row) [m].
     pub(super) axial_overlap: f64,
     /// K_e [N/m^p].
     pub(super) stiffness: f64,
+}
+
+impl LaneInput {
+    /// The constants for cage-frame deflection (u, w) [m], clearance g [m], cos α, the axial
+    /// part of the overlap `axial_in_offset` folded into c (single row) or kept apart as
+    /// `axial_overlap` (FPCB) [m], and K_e.
+    #[inline(always)]
+    fn new(
+        frame: &CageFrame,
+        clearance: f64,
+        cos_contact_angle: f64,
+        axial_in_offset: f64,
+        axial_overlap: f64,
+        stiffness: f64,
+    ) -> Self {
+        LaneInput {
+            along: frame.u * cos_contact_angle,
+            across: frame.w * cos_contact_angle,
+            offset: axial_in_offset - clearance * cos_contact_angle,
+            axial_overlap,
+            stiffness,
+        }
+    }
+
+    /// An upper bound of every |δ| of the bearing [m] (|U| + |W| + |c| + |a|).
+    #[inline(always)]
+    fn largest_overlap(&self) -> f64 {
+        (self.along.abs() + self.across.abs()) + (self.offset.abs() + self.axial_overlap.abs())
+    }
 }
 
 /// Sums of one lane-wise element loop, cage frame [N]; the FPCB fills the axial ones.
@@ -751,6 +780,61 @@ unsafe fn four_point_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTo
     avx2::four_point(lanes, input)
 }
 
+/// Running sums of the single-row loop, one slot per lane.
+#[derive(Default)]
+struct SingleRowLanes {
+    total: [f64; LANES],
+    total_cos: [f64; LANES],
+    total_sin: [f64; LANES],
+    max_force: [f64; LANES],
+    loaded: [f64; LANES],
+}
+
+/// One chunk of the single-row loop; `weight` is the padding mask of the last chunk (None:
+/// four real elements).
+#[inline(always)]
+fn single_row_chunk(
+    sums: &mut SingleRowLanes,
+    cos: &[f64; LANES],
+    sin: &[f64; LANES],
+    weight: Option<&[f64; LANES]>,
+    input: &LaneInput,
+) {
+    let mut overlap = [0.0; LANES];
+    let mut contact = [false; LANES];
+    let mut any = false;
+    for i in 0..LANES {
+        overlap[i] = (input.along * cos[i] + input.across * sin[i]) + input.offset;
+        contact[i] = (overlap[i] > 0.0) & weight.map_or(true, |w| w[i] > 0.0);
+        any |= contact[i];
+    }
+    if !any {
+        return;
+    }
+    for i in 0..LANES {
+        // Every lane takes a root (unloaded ones of the floor, then masked): no branch.
+        let x = if overlap[i] > NINTH_ROOT_LANE_MIN {
+            overlap[i]
+        } else {
+            NINTH_ROOT_LANE_MIN
+        };
+        let force = if contact[i] {
+            input.stiffness * (overlap[i] * ninth_root_lane(x))
+        } else {
+            0.0
+        };
+        sums.total[i] += force;
+        sums.total_cos[i] += force * cos[i];
+        sums.total_sin[i] += force * sin[i];
+        sums.max_force[i] = if force > sums.max_force[i] {
+            force
+        } else {
+            sums.max_force[i]
+        };
+        sums.loaded[i] += if contact[i] { 1.0 } else { 0.0 };
+    }
+}
+
 /// Single-row element loop, lane-wise with unloaded and padding lanes masked: Q_j =
 /// K_e·δ_j·δ_j^(1/9) with [`ninth_root_lane`], for overlaps ≤ [`NINTH_ROOT_LANE_MAX`] (the
 /// caller checks). An overlap in (0, 1e-300) m takes the root of 1e-300 instead of its own:
@@ -758,56 +842,101 @@ unsafe fn four_point_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTo
 /// zero or the smallest subnormal. A chunk whose four overlaps are all ≤ 0 is skipped: it would
 /// add +0 to every sum (all sums start at +0 and forces are ≥ 0), so skipping changes no bit.
 /// The loaded rollers form one arc (δ_j is a cosine of φ_j − ψ), so about ⌈loaded/4⌉ + 1
-/// chunks do work.
+/// chunks do work. Only the last chunk can hold padding, so only it tests the weights.
 #[inline(always)]
 pub(super) fn single_row_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
-    let mut total = [0.0; LANES];
-    let mut total_cos = [0.0; LANES];
-    let mut total_sin = [0.0; LANES];
-    let mut max_force = [0.0; LANES];
-    let mut loaded = [0.0; LANES];
-    for ((cos, sin), weight) in lanes.cos.iter().zip(&lanes.sin).zip(&lanes.weight) {
-        let mut overlap = [0.0; LANES];
-        let mut any = false;
-        for i in 0..LANES {
-            let radial = input.u * cos[i] + input.w * sin[i] - input.clearance;
-            overlap[i] = radial * input.cos_contact_angle + input.axial_overlap;
-            any |= (overlap[i] > 0.0) & (weight[i] > 0.0);
-        }
-        if !any {
-            continue;
-        }
-        for i in 0..LANES {
-            let contact = (overlap[i] > 0.0) & (weight[i] > 0.0);
-            let floored = if overlap[i] > NINTH_ROOT_LANE_MIN {
-                overlap[i]
-            } else {
-                NINTH_ROOT_LANE_MIN
-            };
-            let x = if contact { floored } else { 1.0 };
-            let force = if contact {
-                input.stiffness * (overlap[i] * ninth_root_lane(x))
-            } else {
-                0.0
-            };
-            total[i] += force;
-            total_cos[i] += force * cos[i];
-            total_sin[i] += force * sin[i];
-            max_force[i] = if force > max_force[i] {
-                force
-            } else {
-                max_force[i]
-            };
-            loaded[i] += if contact { 1.0 } else { 0.0 };
-        }
+    let mut sums = SingleRowLanes::default();
+    let full = lanes.full_chunks;
+    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
+        single_row_chunk(&mut sums, cos, sin, None, input);
+    }
+    if let (Some(cos), Some(sin), Some(weight)) =
+        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
+    {
+        single_row_chunk(&mut sums, cos, sin, Some(weight), input);
     }
     LaneTotals {
-        total: lane_sum(&total),
-        total_cos: lane_sum(&total_cos),
-        total_sin: lane_sum(&total_sin),
-        max_force: lane_max(&max_force),
-        loaded: lane_sum(&loaded) as usize,
+        total: lane_sum(&sums.total),
+        total_cos: lane_sum(&sums.total_cos),
+        total_sin: lane_sum(&sums.total_sin),
+        max_force: lane_max(&sums.max_force),
+        loaded: lane_sum(&sums.loaded) as usize,
         ..LaneTotals::default()
+    }
+}
+
+/// Running sums of the FPCB loop, one slot per lane.
+#[derive(Default)]
+struct FourPointLanes {
+    total_cos: [f64; LANES],
+    total_sin: [f64; LANES],
+    axial: [f64; LANES],
+    axial_cos: [f64; LANES],
+    axial_sin: [f64; LANES],
+    max_force: [f64; LANES],
+    loaded: [f64; LANES],
+}
+
+/// One chunk of the FPCB loop; `weight` as in [`single_row_chunk`].
+#[inline(always)]
+fn four_point_chunk(
+    sums: &mut FourPointLanes,
+    cos: &[f64; LANES],
+    sin: &[f64; LANES],
+    weight: Option<&[f64; LANES]>,
+    input: &LaneInput,
+) {
+    let mut radial = [0.0; LANES];
+    let mut real = [true; LANES];
+    let mut any = false;
+    let axial_size = input.axial_overlap.abs();
+    for i in 0..LANES {
+        radial[i] = (input.along * cos[i] + input.across * sin[i]) + input.offset;
+        real[i] = weight.map_or(true, |w| w[i] > 0.0);
+        any |= (radial[i] + axial_size > 0.0) & real[i];
+    }
+    if !any {
+        return;
+    }
+    for i in 0..LANES {
+        let overlap_positive = radial[i] + input.axial_overlap;
+        let overlap_negative = radial[i] - input.axial_overlap;
+        let contact_positive = (overlap_positive > 0.0) & real[i];
+        let contact_negative = (overlap_negative > 0.0) & real[i];
+        let x_positive = if contact_positive {
+            overlap_positive
+        } else {
+            0.0
+        };
+        let x_negative = if contact_negative {
+            overlap_negative
+        } else {
+            0.0
+        };
+        let force_positive = input.stiffness * ball_power_law(x_positive);
+        let force_negative = input.stiffness * ball_power_law(x_negative);
+        let sum = force_positive + force_negative;
+        let difference = force_positive - force_negative;
+        sums.total_cos[i] += sum * cos[i];
+        sums.total_sin[i] += sum * sin[i];
+        sums.axial[i] += difference;
+        sums.axial_cos[i] += difference * cos[i];
+        sums.axial_sin[i] += difference * sin[i];
+        let larger = if force_positive > force_negative {
+            force_positive
+        } else {
+            force_negative
+        };
+        sums.max_force[i] = if larger > sums.max_force[i] {
+            larger
+        } else {
+            sums.max_force[i]
+        };
+        sums.loaded[i] += if contact_positive | contact_negative {
+            1.0
+        } else {
+            0.0
+        };
     }
 }
 
@@ -817,75 +946,24 @@ pub(super) fn single_row_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTot
 /// r_j + |a| in floating point too, as ±a differ only in sign), so the chunk adds +0.
 #[inline(always)]
 pub(super) fn four_point_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
-    let mut total_cos = [0.0; LANES];
-    let mut total_sin = [0.0; LANES];
-    let mut axial = [0.0; LANES];
-    let mut axial_cos = [0.0; LANES];
-    let mut axial_sin = [0.0; LANES];
-    let mut max_force = [0.0; LANES];
-    let mut loaded = [0.0; LANES];
-    for ((cos, sin), weight) in lanes.cos.iter().zip(&lanes.sin).zip(&lanes.weight) {
-        let mut radial = [0.0; LANES];
-        let mut any = false;
-        for i in 0..LANES {
-            radial[i] =
-                (input.u * cos[i] + input.w * sin[i] - input.clearance) * input.cos_contact_angle;
-            let deepest = radial[i] + input.axial_overlap.abs();
-            any |= (deepest > 0.0) & (weight[i] > 0.0);
-        }
-        if !any {
-            continue;
-        }
-        for i in 0..LANES {
-            let overlap_positive = radial[i] + input.axial_overlap;
-            let overlap_negative = radial[i] - input.axial_overlap;
-            let real = weight[i] > 0.0;
-            let contact_positive = (overlap_positive > 0.0) & real;
-            let contact_negative = (overlap_negative > 0.0) & real;
-            let x_positive = if contact_positive {
-                overlap_positive
-            } else {
-                0.0
-            };
-            let x_negative = if contact_negative {
-                overlap_negative
-            } else {
-                0.0
-            };
-            let force_positive = input.stiffness * ball_power_law(x_positive);
-            let force_negative = input.stiffness * ball_power_law(x_negative);
-            let sum = force_positive + force_negative;
-            let difference = force_positive - force_negative;
-            total_cos[i] += sum * cos[i];
-            total_sin[i] += sum * sin[i];
-            axial[i] += difference;
-            axial_cos[i] += difference * cos[i];
-            axial_sin[i] += difference * sin[i];
-            let larger = if force_positive > force_negative {
-                force_positive
-            } else {
-                force_negative
-            };
-            max_force[i] = if larger > max_force[i] {
-                larger
-            } else {
-                max_force[i]
-            };
-            loaded[i] += if contact_positive | contact_negative {
-                1.0
-            } else {
-                0.0
-            };
-        }
+    let mut sums = FourPointLanes::default();
+    let full = lanes.full_chunks;
+    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
+        four_point_chunk(&mut sums, cos, sin, None, input);
+    }
+    if let (Some(cos), Some(sin), Some(weight)) =
+        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
+    {
+        four_point_chunk(&mut sums, cos, sin, Some(weight), input);
     }
     LaneTotals {
-        total_cos: lane_sum(&total_cos),
-        total_sin: lane_sum(&total_sin),
-        axial: lane_sum(&axial),
-        axial_cos: lane_sum(&axial_cos),
-        axial_sin: lane_sum(&axial_sin),
-        max_force: lane_max(&max_force),
-        loaded: lane_sum(&loaded) as usize,
+        total_cos: lane_sum(&sums.total_cos),
+        total_sin: lane_sum(&sums.total_sin),
+        axial: lane_sum(&sums.axial),
+        axial_cos: lane_sum(&sums.axial_cos),
+        axial_sin: lane_sum(&sums.axial_sin),
+        max_force: lane_max(&sums.max_force),
+        loaded: lane_sum(&sums.loaded) as usize,
         ..LaneTotals::default()
     }
 }
@@ -1057,14 +1135,14 @@ mod unit_tests {
         };
         let load = bearing.evaluate_rotated(&huge, &rotation);
         let frame = CageFrame::new(&huge, &rotation);
-        let input = LaneInput {
-            u: frame.u,
-            w: frame.w,
-            clearance: bearing.radial_clearance,
-            cos_contact_angle: bearing.cos_contact_angle,
-            axial_overlap: 0.0,
-            stiffness: bearing.contact_stiffness,
-        };
+        let input = LaneInput::new(
+            &frame,
+            bearing.radial_clearance,
+            bearing.cos_contact_angle,
+            0.0,
+            0.0,
+            bearing.contact_stiffness,
+        );
         let mut sums = ElementSums::default();
         let (_, along, across) = bearing.single_row_scalar(&input, &mut sums);
         let (_, fz) = frame.to_bearing(along, across);
