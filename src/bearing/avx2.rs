@@ -12,7 +12,7 @@
 
 use super::rolling_bearing::{LaneInput, LaneTotals, PhaseLanes, LANES};
 use super::stiffness::{
-    MANTISSA_MASK, NINTH_ROOT_GUESS, NINTH_ROOT_LANE_MIN, ONE_BITS, ROUNDING_MAGIC, TWO_POW_52,
+    MANTISSA_MASK, NINTH_ROOT_GUESS, NINTH_ROOT_LANE_MIN, ROUNDING_MAGIC, TWO_BITS, TWO_POW_52,
     TWO_POW_NINTHS,
 };
 use std::arch::x86_64::*;
@@ -60,30 +60,29 @@ fn splat(x: f64) -> __m256d {
 pub(super) fn ninth_root(x: __m256d) -> __m256d {
     let bits = _mm256_castpd_si256(x);
     let biased = _mm256_srli_epi64::<52>(bits);
-    let two_pow_52 = splat(TWO_POW_52);
-    let shifted = _mm256_castsi256_pd(_mm256_or_si256(_mm256_castpd_si256(two_pow_52), biased));
-    let exponent = _mm256_sub_pd(_mm256_sub_pd(shifted, two_pow_52), splat(1023.0));
+    let shifted = _mm256_castsi256_pd(_mm256_or_si256(
+        _mm256_castpd_si256(splat(TWO_POW_52)),
+        biased,
+    ));
+    let exponent_less_4 = _mm256_sub_pd(shifted, splat(TWO_POW_52 + 1027.0));
     let magic = splat(ROUNDING_MAGIC);
-    let rounded = _mm256_add_pd(
-        _mm256_mul_pd(_mm256_sub_pd(exponent, splat(4.0)), splat(1.0 / 9.0)),
-        magic,
-    );
+    let rounded = _mm256_add_pd(_mm256_mul_pd(exponent_less_4, splat(1.0 / 9.0)), magic);
     let q = _mm256_sub_pd(rounded, magic);
-    let r = _mm256_sub_pd(exponent, _mm256_mul_pd(splat(9.0), q));
+    let r_less_4 = _mm256_sub_pd(exponent_less_4, _mm256_mul_pd(splat(9.0), q));
     let [two_1, two_2, two_3, two_6] = TWO_POW_NINTHS;
-    let at_least_6 = _mm256_cmp_pd::<_CMP_GE_OQ>(r, splat(6.0));
-    let at_least_3 = _mm256_cmp_pd::<_CMP_GE_OQ>(r, splat(3.0));
+    let at_least_6 = _mm256_cmp_pd::<_CMP_GE_OQ>(r_less_4, splat(2.0));
+    let at_least_3 = _mm256_cmp_pd::<_CMP_GE_OQ>(r_less_4, splat(-1.0));
     let a = select(
         at_least_6,
         splat(two_6),
         select(at_least_3, splat(two_3), splat(1.0)),
     );
-    let three_a = select(
+    let three_a_less_4 = select(
         at_least_6,
-        splat(6.0),
-        select(at_least_3, splat(3.0), splat(0.0)),
+        splat(2.0),
+        select(at_least_3, splat(-1.0), splat(-4.0)),
     );
-    let b = _mm256_sub_pd(r, three_a);
+    let b = _mm256_sub_pd(r_less_4, three_a_less_4);
     let two_b = select(
         _mm256_cmp_pd::<_CMP_GE_OQ>(b, splat(2.0)),
         splat(two_2),
@@ -101,11 +100,11 @@ pub(super) fn ninth_root(x: __m256d) -> __m256d {
         q_bits,
         _mm256_set1_epi64x(1023),
     )));
-    let mantissa = _mm256_castsi256_pd(_mm256_or_si256(
+    let twice_mantissa = _mm256_castsi256_pd(_mm256_or_si256(
         _mm256_and_si256(bits, _mm256_set1_epi64x(MANTISSA_MASK as i64)),
-        _mm256_set1_epi64x(ONE_BITS as i64),
+        _mm256_set1_epi64x(TWO_BITS as i64),
     ));
-    let t = _mm256_sub_pd(_mm256_mul_pd(splat(2.0), mantissa), splat(3.0));
+    let t = _mm256_sub_pd(twice_mantissa, splat(3.0));
     let [c0, c1, c2, c3, c4, c5, c6, c7, c8, c9] = NINTH_ROOT_GUESS;
     let t2 = _mm256_mul_pd(t, t);
     let t4 = _mm256_mul_pd(t2, t2);
@@ -152,7 +151,8 @@ struct SingleRowSums {
     total_cos: __m256d,
     total_sin: __m256d,
     max_force: __m256d,
-    loaded: u32,
+    /// Loaded elements per lane (small integers in f64, as the portable loop counts them).
+    loaded: __m256d,
 }
 
 /// [`super::rolling_bearing::single_row_lanes`]'s chunk on AVX2 (`weight` only for the last).
@@ -178,21 +178,23 @@ fn single_row_chunk(
     if let Some(weight) = weight {
         contact = _mm256_and_pd(contact, _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero));
     }
-    let mask = _mm256_movemask_pd(contact);
-    if mask == 0 {
+    if _mm256_movemask_pd(contact) == 0 {
         return;
     }
     // `if overlap > floor { overlap } else { floor }`, as the portable loop.
     let x = _mm256_max_pd(overlap, splat(NINTH_ROOT_LANE_MIN));
     let force = _mm256_and_pd(
         contact,
-        _mm256_mul_pd(splat(input.stiffness), _mm256_mul_pd(overlap, ninth_root(x))),
+        _mm256_mul_pd(
+            splat(input.stiffness),
+            _mm256_mul_pd(overlap, ninth_root(x)),
+        ),
     );
     sums.total = _mm256_add_pd(sums.total, force);
     sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
     sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
     sums.max_force = _mm256_max_pd(force, sums.max_force);
-    sums.loaded += (mask as u32).count_ones();
+    sums.loaded = _mm256_add_pd(sums.loaded, _mm256_and_pd(contact, splat(1.0)));
 }
 
 /// [`super::rolling_bearing::single_row_lanes`] on AVX2.
@@ -204,23 +206,21 @@ pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         total_cos: zero,
         total_sin: zero,
         max_force: zero,
-        loaded: 0,
+        loaded: zero,
     };
-    let full = lanes.full_chunks;
-    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
-        single_row_chunk(&mut sums, cos, sin, None, input);
+    let (full, tail) = lanes.split();
+    for chunk in full {
+        single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input);
     }
-    if let (Some(cos), Some(sin), Some(weight)) =
-        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
-    {
-        single_row_chunk(&mut sums, cos, sin, Some(weight), input);
+    if let Some((chunk, weight)) = tail {
+        single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, Some(weight), input);
     }
     LaneTotals {
         total: sum(sums.total),
         total_cos: sum(sums.total_cos),
         total_sin: sum(sums.total_sin),
         max_force: largest(sums.max_force),
-        loaded: sums.loaded as usize,
+        loaded: sum(sums.loaded) as usize,
         ..LaneTotals::default()
     }
 }
@@ -233,7 +233,8 @@ struct FourPointSums {
     axial_cos: __m256d,
     axial_sin: __m256d,
     max_force: __m256d,
-    loaded: u32,
+    /// Loaded balls per lane (small integers in f64, as the portable loop counts them).
+    loaded: __m256d,
 }
 
 /// [`super::rolling_bearing::four_point_lanes`]'s chunk on AVX2 (`weight` only for the last).
@@ -298,7 +299,7 @@ fn four_point_chunk(
     let larger = _mm256_max_pd(force_positive, force_negative);
     sums.max_force = _mm256_max_pd(larger, sums.max_force);
     let either = _mm256_or_pd(contact_positive, contact_negative);
-    sums.loaded += (_mm256_movemask_pd(either) as u32).count_ones();
+    sums.loaded = _mm256_add_pd(sums.loaded, _mm256_and_pd(either, splat(1.0)));
 }
 
 /// [`super::rolling_bearing::four_point_lanes`] on AVX2.
@@ -312,16 +313,14 @@ pub(super) fn four_point(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         axial_cos: zero,
         axial_sin: zero,
         max_force: zero,
-        loaded: 0,
+        loaded: zero,
     };
-    let full = lanes.full_chunks;
-    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
-        four_point_chunk(&mut sums, cos, sin, None, input);
+    let (full, tail) = lanes.split();
+    for chunk in full {
+        four_point_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input);
     }
-    if let (Some(cos), Some(sin), Some(weight)) =
-        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
-    {
-        four_point_chunk(&mut sums, cos, sin, Some(weight), input);
+    if let Some((chunk, weight)) = tail {
+        four_point_chunk(&mut sums, &chunk.cos, &chunk.sin, Some(weight), input);
     }
     LaneTotals {
         total_cos: sum(sums.total_cos),
@@ -330,7 +329,7 @@ pub(super) fn four_point(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         axial_cos: sum(sums.axial_cos),
         axial_sin: sum(sums.axial_sin),
         max_force: largest(sums.max_force),
-        loaded: sums.loaded as usize,
+        loaded: sum(sums.loaded) as usize,
         ..LaneTotals::default()
     }
 }

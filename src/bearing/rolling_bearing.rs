@@ -100,30 +100,49 @@ pub(super) const LANES: usize = 4;
 /// of the rest. Derived from `phases`, never serialized.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(super) struct PhaseLanes {
-    pub(super) cos: Vec<[f64; LANES]>,
-    pub(super) sin: Vec<[f64; LANES]>,
+    /// (cos φ_j, sin φ_j) of four consecutive elements per chunk.
+    pub(super) chunks: Vec<PhaseChunk>,
     pub(super) weight: Vec<[f64; LANES]>,
     /// Chunks with four real elements, ⌊Z/4⌋.
     pub(super) full_chunks: usize,
+}
+
+/// cos φ_j and sin φ_j of the four elements of one chunk.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct PhaseChunk {
+    pub(super) cos: [f64; LANES],
+    pub(super) sin: [f64; LANES],
+}
+
+impl PhaseLanes {
+    /// The chunks without padding and the one with (empty when Z is a multiple of four),
+    /// with the latter's weights.
+    #[inline(always)]
+    pub(super) fn split(&self) -> (&[PhaseChunk], Option<(&PhaseChunk, &[f64; LANES])>) {
+        match self.chunks.split_at_checked(self.full_chunks) {
+            Some((full, rest)) => (full, rest.first().zip(self.weight.get(self.full_chunks))),
+            None => (&[], None),
+        }
+    }
 }
 
 impl PhaseLanes {
     fn new(phases: &[(f64, f64)]) -> Self {
         let chunks = phases.len().div_ceil(LANES);
         let mut lanes = PhaseLanes {
-            cos: vec![[0.0; LANES]; chunks],
-            sin: vec![[0.0; LANES]; chunks],
+            chunks: vec![PhaseChunk::default(); chunks],
             weight: vec![[0.0; LANES]; chunks],
             full_chunks: phases.len() / LANES,
         };
         for (j, &(cos, sin)) in phases.iter().enumerate() {
             let (chunk, lane) = (j / LANES, j % LANES);
-            if let (Some(c), Some(s), Some(w)) = (
-                lanes.cos.get_mut(chunk).and_then(|c| c.get_mut(lane)),
-                lanes.sin.get_mut(chunk).and_then(|c| c.get_mut(lane)),
+            if let (Some(phase), Some(w)) = (
+                lanes.chunks.get_mut(chunk),
                 lanes.weight.get_mut(chunk).and_then(|c| c.get_mut(lane)),
             ) {
-                (*c, *s, *w) = (cos, sin, 1.0);
+                if let (Some(c), Some(s)) = (phase.cos.get_mut(lane), phase.sin.get_mut(lane)) {
+                    (*c, *s, *w) = (cos, sin, 1.0);
+                }
             }
         }
         lanes
@@ -386,13 +405,11 @@ impl RollingBearing {
         rotation: &CageRotation,
         kernel: Kernel,
     ) -> BearingLoad {
-        if !(deflection.dx.is_finite()
-            && deflection.dy.is_finite()
-            && deflection.dz.is_finite()
-            && rotation.angle.is_finite()
-            && rotation.sin.is_finite()
-            && rotation.cos.is_finite())
-        {
+        // x − x is +0 for a finite x and NaN for ±∞ or NaN: one test for all six inputs.
+        let probe = ((deflection.dx - deflection.dx) + (deflection.dy - deflection.dy))
+            + ((deflection.dz - deflection.dz) + (rotation.angle - rotation.angle))
+            + ((rotation.sin - rotation.sin) + (rotation.cos - rotation.cos));
+        if probe != 0.0 {
             return BearingLoad::not_a_number();
         }
         let sums = match self.kind {
@@ -846,14 +863,12 @@ fn single_row_chunk(
 #[inline(always)]
 pub(super) fn single_row_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let mut sums = SingleRowLanes::default();
-    let full = lanes.full_chunks;
-    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
-        single_row_chunk(&mut sums, cos, sin, None, input);
+    let (full, tail) = lanes.split();
+    for chunk in full {
+        single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input);
     }
-    if let (Some(cos), Some(sin), Some(weight)) =
-        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
-    {
-        single_row_chunk(&mut sums, cos, sin, Some(weight), input);
+    if let Some((chunk, weight)) = tail {
+        single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, Some(weight), input);
     }
     LaneTotals {
         total: lane_sum(&sums.total),
@@ -947,14 +962,12 @@ fn four_point_chunk(
 #[inline(always)]
 pub(super) fn four_point_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let mut sums = FourPointLanes::default();
-    let full = lanes.full_chunks;
-    for (cos, sin) in lanes.cos.iter().zip(&lanes.sin).take(full) {
-        four_point_chunk(&mut sums, cos, sin, None, input);
+    let (full, tail) = lanes.split();
+    for chunk in full {
+        four_point_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input);
     }
-    if let (Some(cos), Some(sin), Some(weight)) =
-        (lanes.cos.get(full), lanes.sin.get(full), lanes.weight.get(full))
-    {
-        four_point_chunk(&mut sums, cos, sin, Some(weight), input);
+    if let Some((chunk, weight)) = tail {
+        four_point_chunk(&mut sums, &chunk.cos, &chunk.sin, Some(weight), input);
     }
     LaneTotals {
         total_cos: lane_sum(&sums.total_cos),
@@ -1196,7 +1209,7 @@ mod unit_tests {
             let weights: f64 = bearing.lanes.weight.iter().flatten().sum();
             assert_eq!(weights, geometry.element_count as f64);
             assert_eq!(
-                bearing.lanes.cos.len(),
+                bearing.lanes.chunks.len(),
                 geometry.element_count.div_ceil(LANES)
             );
         }

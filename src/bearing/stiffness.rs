@@ -84,6 +84,8 @@ const NINTH_ROOT_INTERVALS: usize = 64;
 const NINTH_ROOT_INDEX_SHIFT: u32 = 52 - 6;
 pub(crate) const MANTISSA_MASK: u64 = (1 << 52) - 1;
 pub(crate) const ONE_BITS: u64 = 0x3FF0_0000_0000_0000;
+/// Bits of 2.0.
+pub(crate) const TWO_BITS: u64 = 0x4000_0000_0000_0000;
 /// Binomial coefficients of (1 + t)^(1/9): C(1/9, n), n = 1 … 6.
 const NINTH_ROOT_SERIES: [f64; 6] = [
     1.0 / 9.0,
@@ -214,20 +216,22 @@ pub(crate) const TWO_POW_NINTHS: [f64; 4] = [
 pub(crate) fn ninth_root_lane(x: f64) -> f64 {
     let bits = x.to_bits();
     let biased = bits >> 52;
-    // Exact: biased < 2^11 sits in the low mantissa bits of 2^52.
-    let exponent = f64::from_bits(TWO_POW_52.to_bits() | biased) - TWO_POW_52 - 1023.0;
-    let rounded = (exponent - 4.0) * (1.0 / 9.0) + ROUNDING_MAGIC;
+    // e − 4 = biased − 1027, exact: biased < 2^11 sits in the low mantissa bits of 2^52.
+    let exponent_less_4 = f64::from_bits(TWO_POW_52.to_bits() | biased) - (TWO_POW_52 + 1027.0);
+    let rounded = exponent_less_4 * (1.0 / 9.0) + ROUNDING_MAGIC;
     let q = rounded - ROUNDING_MAGIC;
-    let r = exponent - 9.0 * q;
+    // r − 4 in −4 … 4 (all small integers, exact): r ≥ 6 ⇔ r − 4 ≥ 2, r ≥ 3 ⇔ r − 4 ≥ −1.
+    let r_less_4 = exponent_less_4 - 9.0 * q;
     let [two_1, two_2, two_3, two_6] = TWO_POW_NINTHS;
-    let (a, three_a) = if r >= 6.0 {
-        (two_6, 6.0)
-    } else if r >= 3.0 {
-        (two_3, 3.0)
+    let (a, three_a_less_4) = if r_less_4 >= 2.0 {
+        (two_6, 2.0)
+    } else if r_less_4 >= -1.0 {
+        (two_3, -1.0)
     } else {
-        (1.0, 0.0)
+        (1.0, -4.0)
     };
-    let b = r - three_a;
+    // b = r − 3a.
+    let b = r_less_4 - three_a_less_4;
     let two_b = if b >= 2.0 {
         two_2
     } else if b >= 1.0 {
@@ -238,7 +242,8 @@ pub(crate) fn ninth_root_lane(x: f64) -> f64 {
     // 2^q, q in −35 … 34: the integer q is in the low bits of `rounded`.
     let q_bits = (rounded.to_bits() as i64).wrapping_sub(ROUNDING_MAGIC.to_bits() as i64);
     let scale = f64::from_bits((q_bits.wrapping_add(1023) as u64) << 52);
-    let t = 2.0 * f64::from_bits((bits & MANTISSA_MASK) | ONE_BITS) - 3.0;
+    // t = 2m − 3 with 2m in [2, 4) built directly (exact).
+    let t = f64::from_bits((bits & MANTISSA_MASK) | TWO_BITS) - 3.0;
     let [c0, c1, c2, c3, c4, c5, c6, c7, c8, c9] = NINTH_ROOT_GUESS;
     // Estrin's scheme.
     let t2 = t * t;

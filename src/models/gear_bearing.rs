@@ -548,16 +548,27 @@ impl GearBearing {
         })
     }
 
-    fn write_outputs(&mut self, vars: &mut VariableStore) -> Result<(), ModelError> {
+    /// Writes every output of the current state. `scratch_is_current`: the last acceleration
+    /// call was at the integrator's current (x, v) with the current inputs, so the scratch
+    /// already holds the forces of time t: true after a `do_step` (Zhai's explicit step
+    /// evaluates A_{n+1} at X_{n+1}, V_{n+1}, the state it ends in, and the inputs are held
+    /// through the step); otherwise the forces are evaluated again here.
+    fn write_outputs(
+        &mut self,
+        vars: &mut VariableStore,
+        scratch_is_current: bool,
+    ) -> Result<(), ModelError> {
         let (Some(sys), Some(integ)) = (self.system.as_mut(), self.integrator.as_ref()) else {
             return Err(ModelError("GearBearing is not initialized".into()));
         };
         let x = integ.position();
         let v = integ.velocity();
         let a = integ.acceleration();
-        // Re-evaluate the forces at the current state so that every output is of time t.
-        let mut f = [0.0; DOF];
-        sys.forces(x, v, &mut f);
+        if !scratch_is_current {
+            // Evaluate the forces at the current state so that every output is of time t.
+            let mut f = [0.0; DOF];
+            sys.forces(x, v, &mut f);
+        }
         let s = &sys.scratch;
         let m = &s.unit_report.mesh;
         let out = [
@@ -870,7 +881,7 @@ impl Model for GearBearing {
         });
         self.system = Some(sys);
         self.integrator = Some(integ);
-        self.write_outputs(vars)
+        self.write_outputs(vars, false)
     }
 
     fn do_step(
@@ -906,7 +917,8 @@ impl Model for GearBearing {
                 )));
             }
         }
-        self.write_outputs(vars)
+        // The last substep evaluated the forces at the state it ended in (n ≥ 1 substeps).
+        self.write_outputs(vars, true)
     }
 }
 
@@ -1133,6 +1145,38 @@ mod excitation_tests {
         let mut m = GearBearing::instantiate(&InstanceContext::default()).unwrap();
         Model::initialize(&mut m, &mut vars, 0.0, &mut Vec::new()).unwrap();
         (m, vars)
+    }
+
+    /// Oracle: the outputs written from the last substep's scratch after a `do_step` are the
+    /// ones a fresh force evaluation at the end state gives (the same function of the same
+    /// state and inputs), bit for bit, on a generated rough track with traction, where every
+    /// output moves.
+    #[test]
+    fn outputs_from_the_last_substep_equal_a_fresh_evaluation() {
+        let (mut m, mut vars) = with_spectrum();
+        vars.set_real(vr::MOTOR_TORQUE, 2500.0).unwrap();
+        let mut log = Vec::new();
+        for k in 0..20 {
+            Model::do_step(&mut m, &mut vars, k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+        }
+        let reals: Vec<(u32, u64)> = DESCRIPTION
+            .variables
+            .iter()
+            .filter_map(|v| {
+                let x = vars.real(v.value_reference).ok()?;
+                Some((v.value_reference, x.to_bits()))
+            })
+            .collect();
+        let mut fresh = vars.clone();
+        m.write_outputs(&mut fresh, false).unwrap();
+        for &(vr, bits) in &reals {
+            assert_eq!(
+                fresh.real(vr).unwrap().to_bits(),
+                bits,
+                "value reference {vr}"
+            );
+        }
+        assert!(reals.len() > 50, "{}", reals.len());
     }
 
     /// Oracle: the irregularity module itself (tested against its spectra there). The wheelset
