@@ -496,6 +496,8 @@ impl RollingBearing {
     /// [`roller_power_law`] (its exp/ln fallback covers every positive overlap), for
     /// deflections beyond the lane-wise root's range (> 1e300 m, never physical): Σ Q_j,
     /// Σ Q_j·cos φ_j, Σ Q_j·sin φ_j in the cage frame; fills `max_force` and `loaded`.
+    #[cold]
+    #[inline(never)]
     fn single_row_scalar(&self, input: &LaneInput, sums: &mut ElementSums) -> (f64, f64, f64) {
         let (mut total, mut total_cos, mut total_sin) = (0.0, 0.0, 0.0);
         for &(cos, sin) in &self.phases {
@@ -860,7 +862,9 @@ fn single_row_chunk(
 /// add +0 to every sum (all sums start at +0 and forces are ≥ 0), so skipping changes no bit.
 /// The loaded rollers form one arc (δ_j is a cosine of φ_j − ψ), so about ⌈loaded/4⌉ + 1
 /// chunks do work. Only the last chunk can hold padding, so only it tests the weights.
-#[inline(always)]
+/// Not inlined: it runs only on CPUs without AVX2 (and in tests), and inlined it would bloat
+/// the hot `evaluate` of the AVX2 path with its registers and stack.
+#[inline(never)]
 pub(super) fn single_row_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let mut sums = SingleRowLanes::default();
     let (full, tail) = lanes.split();
@@ -959,7 +963,8 @@ fn four_point_chunk(
 /// padding lanes masked. A chunk is skipped when r_j + |a| ≤ 0 in every lane (r_j the radial
 /// part, a the axial one): then both δ± = r_j ± a ≤ 0 exactly (the larger of the two is
 /// r_j + |a| in floating point too, as ±a differ only in sign), so the chunk adds +0.
-#[inline(always)]
+/// Not inlined, as [`single_row_lanes`].
+#[inline(never)]
 pub(super) fn four_point_lanes(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let mut sums = FourPointLanes::default();
     let (full, tail) = lanes.split();

@@ -721,3 +721,95 @@ fn default_drive_unit_matches_spec_ranges() {
         assert!(band.contains(&bore), "{:?} bore ≈ {bore}", g.kind);
     }
 }
+
+/// Oracle: [`RollingBearing::element_loads`], the reference formula as a second method
+/// (direct `sin_cos` of every azimuth θ_c + 2πj/Z, overlap (d·e_j − g)·cos α ± d_y·sin α and
+/// `powf` per contact), **element by element**: for every element j of every default bearing,
+/// at four cage angles (up to 2000 rad) and five overlaps, the ring deflection points at θ_j
+/// with a depth that loads element j alone (its neighbours at ±2π/Z stay clear when
+/// δ < g·cos α·(1/cos(2π/Z) − 1)), so the fast path's resultant is that one element's force
+/// −Q_j·n_j and its largest element force is Q_j. For the FPCB also with an axial shift that
+/// loads only the + direction (δ₊ = a, radial part 0). Tolerance 1e-12 relative to the
+/// element's force (ΣQ of its contacts) on each force component, and to Q on the largest
+/// contact force: the two methods round differently (the cage rotation and the phases,
+/// U·cos φ + W·sin φ + c against d·e_j − g, the lane ninth root against `powf` with the
+/// rounded exponent 10/9). Two round-offs are amplified and bounded by the set-up: the overlap
+/// is a difference of numbers ~g, so its relative round-off is ~ε·g/δ (the overlaps start at
+/// 1e-3·g: ≲ 3e-13 with the exponent), and the reference's azimuth θ_c + 2πj/Z is rounded to
+/// ½ ulp(θ_c), which turns the force by that angle (≤ 2.3e-13 rad at 2000 rad; at 1e4 rad it
+/// would be 9e-13 alone). Measured worst printed.
+#[test]
+fn each_element_alone_matches_the_reference_formula() {
+    let mut contacts = vec![ElementContact::default(); 400];
+    let mut worst: f64 = 0.0;
+    let mut compared = 0;
+    for geometry in default_drive_unit_bearings() {
+        let bearing = RollingBearing::new(&geometry).unwrap();
+        let z = geometry.element_count;
+        let g = geometry.radial_clearance;
+        assert!(g > 0.0, "the isolation needs a clearance");
+        let cos_alpha = bearing.cos_contact_angle();
+        let sin_alpha = (1.0 - cos_alpha * cos_alpha).sqrt();
+        let step = TAU / z as f64;
+        let limit = g * cos_alpha * (1.0 / step.cos() - 1.0);
+        let axial_cases: &[bool] = match geometry.kind {
+            BearingKind::FourPointContactBall => &[false, true],
+            _ => &[false],
+        };
+        for &cage in &[0.0, 0.37, 123.456, 2000.1] {
+            for j in 0..z {
+                let theta = cage + step * j as f64;
+                let (sin, cos) = theta.sin_cos();
+                for k in 0..5 {
+                    let low = 1e-3 * g;
+                    let delta = low * (0.9 * limit / low).powf(k as f64 / 4.0);
+                    for &axial in axial_cases {
+                        // Radial depth δ/cos α beyond g, or (axial) radial part 0 and
+                        // a = d_y·sin α = δ: then δ₊ = δ and δ₋ = −δ.
+                        let (radius, dy) = if axial {
+                            (g, delta / sin_alpha)
+                        } else {
+                            (g + delta / cos_alpha, 0.0)
+                        };
+                        let d = RingDeflection {
+                            dx: radius * cos,
+                            dy,
+                            dz: radius * sin,
+                        };
+                        let load = bearing.evaluate(&d, cage);
+                        let n = bearing.element_loads(&d, cage, &mut contacts).unwrap();
+                        let per_element = n / z;
+                        let mut force = [0.0; 3];
+                        let (mut largest, mut element_total): (f64, f64) = (0.0, 0.0);
+                        for (index, c) in contacts[..n].iter().enumerate() {
+                            if c.force > 0.0 {
+                                assert_eq!(index / per_element, j, "{:?}", geometry.kind);
+                            }
+                            for (f, n) in force.iter_mut().zip(c.normal) {
+                                *f -= c.force * n;
+                            }
+                            largest = largest.max(c.force);
+                            element_total += c.force;
+                        }
+                        assert!(largest > 0.0);
+                        assert_eq!(load.loaded_elements, 1, "{:?} j = {j}", geometry.kind);
+                        let mut errors = vec![(load.max_element_force - largest).abs() / largest];
+                        for (got, want) in load.force.iter().zip(force) {
+                            errors.push((got - want).abs() / element_total);
+                        }
+                        for error in errors {
+                            worst = worst.max(error);
+                            assert!(
+                                error < 1e-12,
+                                "{:?} j = {j} δ = {delta:e} axial {axial}: {error:e}",
+                                geometry.kind
+                            );
+                        }
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!("{compared} single-element loads, worst relative error vs the reference {worst:e}");
+}
