@@ -405,10 +405,10 @@ impl RollingBearing {
         rotation: &CageRotation,
         kernel: Kernel,
     ) -> BearingLoad {
-        // x − x is +0 for a finite x and NaN for ±∞ or NaN: one test for all six inputs.
-        let probe = ((deflection.dx - deflection.dx) + (deflection.dy - deflection.dy))
-            + ((deflection.dz - deflection.dz) + (rotation.angle - rotation.angle))
-            + ((rotation.sin - rotation.sin) + (rotation.cos - rotation.cos));
+        // x·0 is ±0 for a finite x and NaN for ±∞ or NaN: one test for all six inputs.
+        let probe = ((deflection.dx * 0.0) + (deflection.dy * 0.0))
+            + ((deflection.dz * 0.0) + (rotation.angle * 0.0))
+            + ((rotation.sin * 0.0) + (rotation.cos * 0.0));
         if probe != 0.0 {
             return BearingLoad::not_a_number();
         }

@@ -14,8 +14,6 @@
 /// |x| [rad] up to which the reduction above is used: n ≤ 1e8·2/π < 2²⁶.
 pub const FAST_RANGE: f64 = 1.0e8;
 
-/// 2/π rounded to f64.
-const TWO_OVER_PI: f64 = 0.636_619_772_367_581_4;
 /// 1.5·2⁵²: adding it to |y| < 2⁵¹ rounds y to an integer held in the low mantissa bits.
 const ROUNDING_MAGIC: f64 = 6_755_399_441_055_744.0;
 /// π/2 = P₁ + P₂ + P₃ + P₄ (+ 2e-43): P₁ … P₃ with 27 significant bits, P₄ rounded to f64
@@ -72,10 +70,12 @@ fn kernel_cos(hi: f64, lo: f64) -> f64 {
 /// path), so FMU runs and restored states repeat bit for bit.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= FAST_RANGE) {
+    // False for NaN too, which then takes the std path.
+    let in_fast_range = x.abs() <= FAST_RANGE;
+    if !in_fast_range {
         return x.sin_cos();
     }
-    let rounded = x * TWO_OVER_PI + ROUNDING_MAGIC;
+    let rounded = x * std::f64::consts::FRAC_2_PI + ROUNDING_MAGIC;
     let n = rounded - ROUNDING_MAGIC;
     // Exact: n·P₁ has ≤ 53 bits and x is within a factor 2 of it (or n = 0).
     let a = x - n * PIO2_1;
