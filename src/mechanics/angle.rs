@@ -23,14 +23,16 @@ const PIO2_2: f64 = 9.920_935_739_593_517e-10;
 const PIO2_3: f64 = 5.721_188_709_663_575e-18;
 const PIO2_4: f64 = 1.644_625_693_632_425_8e-26;
 
-/// sin on [−π/4, π/4]: x + x³·(S₁ + x²·(S₂ + …)) (fdlibm `__kernel_sin`, |error| < 2^−58).
+/// sin on [−π/4, π/4]: x + x³·(S₁ + x²·(S₂ + …)) (fdlibm `__kernel_sin`, |error| < 2^−58;
+/// evaluated here by Estrin's scheme).
 const S1: f64 = -1.666_666_666_666_663_2e-1;
 const S2: f64 = 8.333_333_333_322_49e-3;
 const S3: f64 = -1.984_126_982_985_795e-4;
 const S4: f64 = 2.755_731_370_707_007e-6;
 const S5: f64 = -2.505_076_025_340_686_3e-8;
 const S6: f64 = 1.589_690_995_211_55e-10;
-/// cos on [−π/4, π/4]: 1 − x²/2 + x⁴·(C₁ + x²·(C₂ + …)) (fdlibm `__kernel_cos`).
+/// cos on [−π/4, π/4]: 1 − x²/2 + x⁴·(C₁ + x²·(C₂ + …)) (fdlibm `__kernel_cos`; Estrin's
+/// scheme here).
 const C1: f64 = 4.166_666_666_666_66e-2;
 const C2: f64 = -1.388_888_888_887_411e-3;
 const C3: f64 = 2.480_158_728_947_673e-5;
@@ -52,7 +54,9 @@ fn two_difference(a: f64, b: f64) -> (f64, f64) {
 fn kernel_sin(hi: f64, lo: f64) -> f64 {
     let z = hi * hi;
     let v = z * hi;
-    let r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+    // Estrin's scheme (a shorter dependency chain than Horner's).
+    let z2 = z * z;
+    let r = (S2 + z * S3) + z2 * ((S4 + z * S5) + z2 * S6);
     hi - ((z * (0.5 * lo - v * r) - lo) - v * S1)
 }
 
@@ -60,7 +64,8 @@ fn kernel_sin(hi: f64, lo: f64) -> f64 {
 #[inline(always)]
 fn kernel_cos(hi: f64, lo: f64) -> f64 {
     let z = hi * hi;
-    let r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let z2 = z * z;
+    let r = z * ((C1 + z * C2) + z2 * ((C3 + z * C4) + z2 * (C5 + z * C6)));
     let half = 0.5 * z;
     let w = 1.0 - half;
     w + (((1.0 - w) - half) + (z * r - hi * lo))
