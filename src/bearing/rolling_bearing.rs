@@ -1022,7 +1022,8 @@ mod unit_tests {
     /// [0, 2π). Tolerance 1e-12 of the largest resultant component: per contact the two
     /// methods differ by round-off (azimuths ~1e-16, powf's rounded exponent ≤ 3e-15), but the
     /// element forces can exceed the resultant by orders of magnitude when their radial parts
-    /// cancel (mostly axial load), which amplifies it; measured worst 4.4e-13 (3.4e-13 before the overlap became U·cos φ + W·sin φ + c), printed.
+    /// cancel (mostly axial load), which amplifies it; measured worst 4.4e-13 (3.4e-13 before
+    /// the overlap became U·cos φ + W·sin φ + c), printed.
     #[test]
     fn cage_frame_sums_match_direct_element_loads() {
         let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
