@@ -37,7 +37,7 @@
 //! It is not put in series with the contact, for two measured reasons:
 //! - it does not matter at the default truncation: raising the rail cut-off and the
 //!   modes-per-support floor by 50 % changes the RMS wheel–rail and bearing-1 forces at
-//!   300 km/h by 0.00 % and 0.05 % (test `raising_the_rail_cut_off_by_half_…`), so the
+//!   300 km/h by +0.04 % and +0.28 % (test `raising_the_rail_cut_off_by_half_…`, 64 supports), so the
 //!   default mode count (4.5 per support) already resolves the contact's local rail flexibility;
 //! - the explicit way to add it (the rail displaced by R·F of the previous substep, keeping
 //!   the Hertz law explicit) was tried: vertically it left a period-2 (Nyquist) oscillation of
