@@ -646,9 +646,9 @@
     <!-- 285 --><ScalarVariable name="track.window.support_count" valueReference="130" causality="parameter" variability="fixed"
       description="Slab track: rail supports per rail in the moving window, a power of two and a multiple of 8 (one slab); 64: a 40.3 m window, at least 7.6 m (8 rail decay lengths) from every wheel to either end, where a 161 m window changes RMS and peak wheel-rail force by under 0.1 % and 0.8 % (track::params WindowParams)"><Integer start="64" min="16" max="1024"/></ScalarVariable>
     <!-- 286 --><ScalarVariable name="track.window.rail_cutoff_frequency" valueReference="131" causality="parameter" variability="fixed"
-      description="Slab track: cut-off frequency of the rail modes (2 kHz: issue 5, above the pinned-pinned frequency near 1.1 kHz); each rail field keeps the larger of this count and track.window.modes_per_support times the support count"><Real unit="Hz" start="2000" min="100" max="20000"/></ScalarVariable>
+      description="Slab track: cut-off frequency of the rail modes (2 kHz: issue 5, above the pinned-pinned frequency near 1.1 kHz); each rail field keeps the larger of this count and its floor (track.window.modes_per_support, lateral_modes_per_support, torsion_modes_per_support) times the support count"><Real unit="Hz" start="2000" min="100" max="20000"/></ScalarVariable>
     <!-- 287 --><ScalarVariable name="track.window.modes_per_support" valueReference="132" causality="parameter" variability="fixed"
-      description="Slab track: least number of rail modes per support in each rail field (4.5: the deflection between supports converges, track::params WindowParams)"><Real start="4.5" min="0" max="16"/></ScalarVariable>
+      description="Slab track: least number of rail modes per support in the two vertical rail fields (4.5: the deflection between supports converges, track::params WindowParams; the lateral and torsion fields have their own)"><Real start="4.5" min="0" max="16"/></ScalarVariable>
     <!-- 288 --><ScalarVariable name="track.fastener.vertical_stiffness" valueReference="133" causality="parameter" variability="fixed"
       description="Slab track: vertical stiffness of each rail pad (40 MN/m, MODEL.md section 4)"><Real unit="N/m" start="4e7" min="1e6" max="1e10"/></ScalarVariable>
     <!-- 289 --><ScalarVariable name="track.fastener.vertical_damping" valueReference="134" causality="parameter" variability="fixed"
@@ -683,6 +683,10 @@
       description="Slab track: largest vertical rail-pad force magnitude over all supports of both rails in the window; 0 on rigid track"><Real unit="N"/></ScalarVariable>
     <!-- 304 --><ScalarVariable name="slab.acc_z" valueReference="1651" causality="output" variability="continuous"
       description="Slab track: vertical acceleration of the slab under the leading wheelset (wheelset 1), mean of the two rail lines (positive downward; 0 over a slab joint and on rigid track)"><Real unit="m/s2"/></ScalarVariable>
+    <!-- 305 --><ScalarVariable name="track.window.lateral_modes_per_support" valueReference="140" causality="parameter" variability="fixed"
+      description="Slab track: least number of rail modes per support in the two lateral bending fields (3.5: every lateral force, displacement, roll and fastener quantity within 1 % of 6 per support at 300 km/h, track::params WindowParams)"><Real start="3.5" min="0" max="16"/></ScalarVariable>
+    <!-- 306 --><ScalarVariable name="track.window.torsion_modes_per_support" valueReference="141" causality="parameter" variability="fixed"
+      description="Slab track: least number of rail modes per support in the rail torsion field (4.5, as the vertical fields: fewer move the peak lateral wheel-rail force by over 1 %, track::params WindowParams)"><Real start="4.5" min="0" max="16"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

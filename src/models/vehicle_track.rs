@@ -259,6 +259,10 @@ impl VehicleTrack {
         })?;
         p.window.rail_cutoff_frequency = real(vars, vr::TRACK_WINDOW_RAIL_CUTOFF_FREQUENCY)?;
         p.window.modes_per_support = real(vars, vr::TRACK_WINDOW_MODES_PER_SUPPORT)?;
+        p.window.lateral_modes_per_support =
+            real(vars, vr::TRACK_WINDOW_LATERAL_MODES_PER_SUPPORT)?;
+        p.window.torsion_modes_per_support =
+            real(vars, vr::TRACK_WINDOW_TORSION_MODES_PER_SUPPORT)?;
         p.fastener.vertical_stiffness = real(vars, vr::TRACK_FASTENER_VERTICAL_STIFFNESS)?;
         p.fastener.vertical_damping = real(vars, vr::TRACK_FASTENER_VERTICAL_DAMPING)?;
         p.fastener.lateral_stiffness = real(vars, vr::TRACK_FASTENER_LATERAL_STIFFNESS)?;

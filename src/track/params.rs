@@ -313,7 +313,8 @@ pub struct WindowParams {
     /// Cut-off frequency of the rail modes [Hz]; 2000 (issue 5: ≥ 2 kHz, above the pinned–pinned
     /// frequency ≈ 1.1 kHz).
     pub rail_cutoff_frequency: f64,
-    /// Least number of modes per support in each rail field [-]; 4.5, i.e. the shortest modal
+    /// Least number of modes per support in the vertical rail fields (q_w, p_w; the lateral and
+    /// torsion fields have their own floors below) [-]; 4.5, i.e. the shortest modal
     /// half-wavelength L/K is 0.22·d. The deflection between two supports (the stiffness
     /// variation a wheel feels at the support-passing frequency) and the rail's local shape under
     /// each pad converge only there: 2 kHz alone gives K ≈ 1.5·N and a mid-span-minus-support
@@ -334,6 +335,37 @@ pub struct WindowParams {
     /// and under the wheels (not implemented). Each field gets the larger of this count and the
     /// cut-off frequency's; the cost per substep grows about linearly with it.
     pub modes_per_support: f64,
+    /// Least number of modes per support in the lateral bending fields (q_v, p_v) [-]; 3.5.
+    /// (`modes_per_support` above is the floor of the two vertical fields.) Chosen from the study
+    /// `convergence_of_lateral_quantities`: a wheel pressed outward by 10 kN on a linear lateral
+    /// contact (5e7 N/m with the creep damping f22/v) at 300 km/h in the default 40-m window,
+    /// against 6 modes per support in the lateral and torsion fields; smooth track / broadband
+    /// vertical profile / vertical plus alignment (both 0.1 mm RMS), torsion floor at 4.5:
+    ///
+    /// | lateral floor | RMS F_y                 | peak F_y               | RMS v under wheel      | RMS roll               | peak lat. fastener     |
+    /// |---------------|-------------------------|------------------------|------------------------|------------------------|------------------------|
+    /// | 4.5 (K 288)   | −0.05 / +0.21 / −0.01 % | −2.2 / +0.07 / +0.13 % | +0.18 / −0.08 / −0.03 %| −0.21 / −0.44 / −0.32 %| −0.01 / −0.28 / −0.11 %|
+    /// | 3.5 (K 224)   | −0.24 / +0.11 / +0.01 % | −0.94 / −0.34 / +0.01 %| −0.35 / −0.46 / −0.04 %| −0.56 / −0.68 / −0.29 %| −0.11 / −0.33 / −0.06 %|
+    /// | 3.0 (K 192)   | −0.36 / +0.03 / +0.01 % | −1.4 / −0.29 / +0.06 % | −0.39 / −0.49 / −0.07 %| −0.56 / −0.70 / −0.29 %| −0.17 / −0.31 / −0.01 %|
+    /// | 2.5 (K 160)   | −0.49 / −0.09 / −0.01 % | −2.1 / −0.11 / −0.18 % | −0.34 / −0.49 / −0.12 %| −0.41 / −0.63 / −0.29 %| −0.28 / −0.27 / +0.01 %|
+    /// | 0 (2 kHz: 136)| +0.23 / +0.34 / −0.05 % | −3.4 / −0.36 / +0.08 % | +0.69 / +0.19 / −0.27 %| +0.55 / −0.09 / −0.34 %| −0.32 / −0.45 / −0.20 %|
+    ///
+    /// (at 6/support: RMS F_y 146 / 336 / 1573 N, peak 293 / 1136 / 4345 N about the 10 kN mean;
+    /// the vertical force does not depend on these floors, the pads do not couple the planes).
+    /// 3.5 is the lowest floor with every quantity within 1 %; the smooth-track peak, a single
+    /// extreme of the support-passing fluctuation, is the one that limits it. Each lateral field
+    /// gets the larger of this count and the cut-off frequency's. Missing in a serialized
+    /// parameter set (older FMU states): the default.
+    #[serde(default = "default_lateral_modes_per_support")]
+    pub lateral_modes_per_support: f64,
+    /// Least number of modes per support in the torsion field (r) [-]; 4.5, as the vertical:
+    /// the same study with the lateral floor at 4.5 and the torsion floor at 3.5 (K 224) moves
+    /// the peak lateral force by −7.3 % on smooth track and +2.7 % on the vertical profile, and
+    /// the cut-off's own 197 modes (3.08/support) by −7.8 % / +1.6 % and the RMS roll by −1.1 %;
+    /// the pad's roll stiffness under every support makes the torsion field's support-passing
+    /// shape as demanding as the vertical one. Missing in a serialized parameter set: the default.
+    #[serde(default = "default_torsion_modes_per_support")]
+    pub torsion_modes_per_support: f64,
     /// Maximum number of wheel–rail contacts per substep [-]; 16 (4 wheelsets × 2 rails, ×2 spare
     /// for two-point contact).
     pub max_contacts: usize,
@@ -345,9 +377,25 @@ impl Default for WindowParams {
             support_count: 64,
             rail_cutoff_frequency: 2000.0,
             modes_per_support: 4.5,
+            lateral_modes_per_support: LATERAL_MODES_PER_SUPPORT,
+            torsion_modes_per_support: TORSION_MODES_PER_SUPPORT,
             max_contacts: 16,
         }
     }
+}
+
+/// Default [`WindowParams::lateral_modes_per_support`] [-] (the study is in its docs).
+pub const LATERAL_MODES_PER_SUPPORT: f64 = 3.5;
+
+/// Default [`WindowParams::torsion_modes_per_support`] [-] (see its docs).
+pub const TORSION_MODES_PER_SUPPORT: f64 = 4.5;
+
+fn default_lateral_modes_per_support() -> f64 {
+    LATERAL_MODES_PER_SUPPORT
+}
+
+fn default_torsion_modes_per_support() -> f64 {
+    TORSION_MODES_PER_SUPPORT
 }
 
 /// The whole track's parameters.
@@ -376,14 +424,24 @@ impl TrackParams {
             "window.rail_cutoff_frequency",
             self.window.rail_cutoff_frequency,
         )?;
-        if !(self.window.modes_per_support.is_finite()
-            && (0.0..=16.0).contains(&self.window.modes_per_support))
-        {
-            return Err(TrackError::InvalidParameter {
-                name: "window.modes_per_support",
-                value: self.window.modes_per_support,
-                expected: "a value in [0, 16]",
-            });
+        for (name, value) in [
+            ("window.modes_per_support", self.window.modes_per_support),
+            (
+                "window.lateral_modes_per_support",
+                self.window.lateral_modes_per_support,
+            ),
+            (
+                "window.torsion_modes_per_support",
+                self.window.torsion_modes_per_support,
+            ),
+        ] {
+            if !(value.is_finite() && (0.0..=16.0).contains(&value)) {
+                return Err(TrackError::InvalidParameter {
+                    name,
+                    value,
+                    expected: "a value in [0, 16]",
+                });
+            }
         }
         let n = self.window.support_count;
         let per_slab = self.slab.fasteners_per_slab;

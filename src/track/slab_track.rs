@@ -336,10 +336,16 @@ impl SlabTrack {
             stiffness: r.torsional_stiffness,
         };
         let cutoff = w.rail_cutoff_frequency;
-        let floor = (w.modes_per_support * n as f64).ceil() as usize;
-        let kv = vertical.mode_count(length, cutoff)?.max(floor);
-        let kl = lateral.mode_count(length, cutoff)?.max(floor);
-        let kt = torsion.mode_count(length, cutoff)?.max(floor);
+        let floor = |per_support: f64| (per_support * n as f64).ceil() as usize;
+        let kv = vertical
+            .mode_count(length, cutoff)?
+            .max(floor(w.modes_per_support));
+        let kl = lateral
+            .mode_count(length, cutoff)?
+            .max(floor(w.lateral_modes_per_support));
+        let kt = torsion
+            .mode_count(length, cutoff)?
+            .max(floor(w.torsion_modes_per_support));
         let kmax = kv.max(kl).max(kt);
         let wavenumber: Vec<f64> = (1..=kmax).map(|k| k as f64 * PI / length).collect();
         let half_pad = 0.5 * f.pad_length;
@@ -546,6 +552,14 @@ impl SlabTrack {
     /// Vertical pad force on the rail at support `j` of `rail` from the last evaluation [N, + down].
     pub fn fastener_force(&self, rail: RailSide, j: usize) -> f64 {
         self.support_force[rail.index()][0]
+            .get(j)
+            .copied()
+            .unwrap_or(0.0)
+    }
+
+    /// Lateral pad force on the rail at support `j` of `rail` from the last evaluation [N, + right].
+    pub fn fastener_lateral_force(&self, rail: RailSide, j: usize) -> f64 {
+        self.support_force[rail.index()][1]
             .get(j)
             .copied()
             .unwrap_or(0.0)

@@ -285,6 +285,8 @@ fn rail_frequencies_match_the_simply_supported_timoshenko_beam() {
     // Modes from the 2 kHz cut-off only (the oracle's band; the per-support floor adds modes far
     // above it whose Zhai period error (ωΔt)²/24 exceeds the tolerance).
     p.window.modes_per_support = 0.0;
+    p.window.lateral_modes_per_support = 0.0;
+    p.window.torsion_modes_per_support = 0.0;
     p.fastener.vertical_stiffness = 1e-6;
     p.fastener.lateral_stiffness = 1e-6;
     p.fastener.vertical_damping = 0.0;
@@ -1111,6 +1113,8 @@ fn raising_the_cut_offs_by_half_changes_the_rms_force_by_under_two_percent() {
     let mut rail = base;
     rail.window.rail_cutoff_frequency *= 1.5;
     rail.window.modes_per_support *= 1.5;
+    rail.window.lateral_modes_per_support *= 1.5;
+    rail.window.torsion_modes_per_support *= 1.5;
     let mut slab = base;
     slab.slab.cutoff_frequency *= 1.5;
     let r0 = rms(&wheel_run(&base, 0.0, true, steps).0);
@@ -1215,17 +1219,24 @@ fn cost_per_substep() {
 
 /// Support discreteness (oracle: convergence of the modal series): the static deflection under a
 /// load at mid-span minus that above a support (vertical 70 kN, lateral 20 kN, roll 2 kN·m,
-/// separately) with 1.5, 4.5 and 6 modes per support (2 kHz alone gives ≈ 1.5 vertically).
-/// Asserted: the default 4.5 is within 2 % of 6 for vertical and lateral bending (the fields of
-/// the 2 % force criterion) and 1.5 is off by > 50 % vertically (that is why the floor
-/// exists). Roll converges more slowly (2.6 % between 4.5 and 6, measured); it is asserted at 5 %,
-/// a tolerance set after seeing that number and reported as such.
+/// separately) with 1.5, 4.5 and 6 modes per support in every field (2 kHz alone gives ≈ 1.5
+/// vertically), and with the default floors (vertical 4.5, lateral 3.5, torsion 4.5).
+/// Asserted: 4.5 and the default floors are within 2 % of 6 for vertical and lateral bending (the fields of the issue's
+/// 2 % force criterion) and 1.5 is off by > 50 % vertically (that is why the floor exists). Roll
+/// converges more slowly (2.6 % between 4.5 and 6, measured); it is asserted at 5 %, a tolerance
+/// set after seeing that number and reported as such. The default lateral floor 3.5 was chosen
+/// from the dynamic study `convergence_of_lateral_quantities` (WindowParams docs); its static
+/// lateral Δ is 0.9 % below 6 per support (measured).
 #[test]
 fn support_discreteness_converges() {
     let mut deltas = Vec::new();
-    for per_support in [1.5, 4.5, 6.0] {
+    for per_support in [1.5, 4.5, 6.0, -1.0] {
         let mut p = params_with(64);
-        p.window.modes_per_support = per_support;
+        if per_support > 0.0 {
+            p.window.modes_per_support = per_support;
+            p.window.lateral_modes_per_support = per_support;
+            p.window.torsion_modes_per_support = per_support;
+        }
         let cutoff = p.window.rail_cutoff_frequency;
         let mut track = SlabTrack::new(&p, 0.0).unwrap();
         let n = track.dof_count();
@@ -1296,6 +1307,15 @@ fn support_discreteness_converges() {
         );
     }
     assert!(((deltas[0][0] - deltas[2][0]) / deltas[2][0]).abs() > 0.5);
+    // The default floors: the same 2 % / 5 % against 6 per support in every field.
+    for (field, tolerance) in [(0, 0.02), (1, 0.02), (2, 0.05)] {
+        let converged = deltas[2][field];
+        assert!(
+            ((deltas[3][field] - converged) / converged).abs() < tolerance,
+            "default floors, field {field}: {:?}",
+            deltas
+        );
+    }
 }
 
 /// Stability limit of the default track (oracle: Zhai 1996, ω·Δt ≤ 2 for ψ = φ = ½): the
@@ -1383,6 +1403,8 @@ fn cost_breakdown() {
     let (t_slab, s1) = time(&few_slab, 8);
     let mut few_rail = base;
     few_rail.window.modes_per_support = 0.0;
+    few_rail.window.lateral_modes_per_support = 0.0;
+    few_rail.window.torsion_modes_per_support = 0.0;
     few_rail.window.rail_cutoff_frequency = 300.0;
     let (t_rail, _) = time(&few_rail, 8);
     println!("accelerations, default: {t0:.2} µs; without the 8 loads {t_noload:.2} µs; slab modes {s0} → {s1}: {t_slab:.2} µs; rail modes → 300 Hz cut-off: {t_rail:.2} µs");
@@ -1560,6 +1582,225 @@ fn a_forty_metre_window_is_long_enough_for_the_outer_wheelsets() {
             assert!(rel[1].abs() < 2e-2, "{name} lead {lead}: peak {rel:?}");
             assert!(rel[2].abs() < 5e-3, "{name} lead {lead}: rail {rel:?}");
             assert!(rel[3].abs() < 5e-3, "{name} lead {lead}: fastener {rel:?}");
+        }
+    }
+}
+
+/// What a lateral run records, per step after the update.
+struct LateralRun {
+    /// Vertical wheel–rail force [N].
+    vertical: Vec<f64>,
+    /// Lateral wheel–rail force on the rail [N, + right].
+    lateral: Vec<f64>,
+    /// Lateral rail displacement v under the wheel [m].
+    rail_lateral: Vec<f64>,
+    /// Rail roll θ under the wheel [rad].
+    roll: Vec<f64>,
+    /// Largest |lateral pad force| over the window [N].
+    fastener_lateral: Vec<f64>,
+}
+
+/// A wheel on the left rail with a vertical and a lateral degree of freedom, at 300 km/h, the
+/// window following it (shifts when due). Vertical: as [`wheel_run_on`] (1000 kg, 70 kN, 1.2e9
+/// N/m with the residual flexibility in series) on `vertical_profile`. Lateral: the wheel
+/// (1000 kg) is pressed outward (−Y, toward the field side of the left rail) by 10 kN and held on
+/// the rail head by a linear lateral contact, a 5e7 N/m spring (the order of a flange contact
+/// stiffness) in parallel with the linearised lateral creep damping f22/v (f22 = 1e7 N, the
+/// order of Kalker's coefficient for a 70 kN wheel) between the wheel and the rail head
+/// (v + h·θ, h = 0.095 m above the axis, the vehicle's value) minus the alignment
+/// `lateral_profile(x)`. The vertical force acts 5 mm inside the rail centre (+Y for the left
+/// rail). Loads on the rail as the vehicle builds them: roll moment = e·F_z + h·F_y.
+fn lateral_wheel_run(
+    p: &TrackParams,
+    steps: usize,
+    vertical_profile: &dyn Fn(f64) -> f64,
+    lateral_profile: &dyn Fn(f64) -> f64,
+) -> LateralRun {
+    let (mass, weight, hertz, speed, dt) = (1000.0, 70e3, 1.2e9, 300.0 / 3.6, 1e-5);
+    let (push, k_lat, c_lat) = (-10e3, 5e7, 1e7 / speed);
+    let (h, e) = (0.095, 0.005);
+    let start = 32.0 * 0.629;
+    let n = p.window.support_count;
+    // The wheel half a pitch behind the window centre (just shifted).
+    let origin = start - 0.5 * n as f64 * 0.629 + 0.5 * 8.0 * 0.629;
+    let mut track = SlabTrack::new(p, origin).unwrap();
+    let contact = hertz / (1.0 + hertz * track.residual_flexibility().vertical);
+    let dofs = track.dof_count();
+    let wheel_load = |position: f64, fz: f64, fy: f64| ContactLoad {
+        rail: RailSide::Left,
+        position,
+        vertical_force: fz,
+        lateral_force: fy,
+        roll_moment: e * fz + h * fy,
+    };
+    track
+        .set_contact_loads(&[wheel_load(start, weight, push)])
+        .unwrap();
+    let (iz, iy) = (dofs, dofs + 1);
+    let mut x = vec![0.0; dofs + 2];
+    track
+        .static_deflection(&mut x[..dofs], 1e-11, 5000)
+        .unwrap();
+    let zeros = vec![0.0; dofs];
+    let r0 = track
+        .rail_at(&x[..dofs], &zeros, RailSide::Left, start)
+        .unwrap();
+    x[iz] = r0.vertical_displacement + vertical_profile(start) + weight / contact;
+    x[iy] = r0.lateral_displacement + h * r0.roll_angle + lateral_profile(start) + push / k_lat;
+    let mut v = vec![0.0; dofs + 2];
+    let mut a = vec![0.0; dofs + 2];
+    let mut out = LateralRun {
+        vertical: Vec::with_capacity(steps),
+        lateral: Vec::with_capacity(steps),
+        rail_lateral: Vec::with_capacity(steps),
+        roll: Vec::with_capacity(steps),
+        fastener_lateral: Vec::with_capacity(steps),
+    };
+    let accel = |track: &mut SlabTrack,
+                 x: &[f64],
+                 v: &[f64],
+                 a: &mut [f64],
+                 position: f64|
+     -> (f64, f64, RailPointState) {
+        let r = track
+            .rail_at(&x[..dofs], &v[..dofs], RailSide::Left, position)
+            .unwrap();
+        let fz = contact * (x[iz] - r.vertical_displacement - vertical_profile(position));
+        let head = r.lateral_displacement + h * r.roll_angle + lateral_profile(position);
+        let head_rate = r.lateral_velocity + h * r.roll_rate;
+        let fy = k_lat * (x[iy] - head) + c_lat * (v[iy] - head_rate);
+        track
+            .set_contact_loads(&[wheel_load(position, fz, fy)])
+            .unwrap();
+        track
+            .accelerations(0.0, &x[..dofs], &v[..dofs], &mut a[..dofs])
+            .unwrap();
+        a[iz] = (weight - fz) / mass;
+        a[iy] = (push - fy) / mass;
+        (fz, fy, r)
+    };
+    accel(&mut track, &x, &v, &mut a, start);
+    let mut a_prev = a.clone();
+    let (mut xn, mut vn, mut an) = (x.clone(), v.clone(), a.clone());
+    for i in 0..steps {
+        let (psi, phi) = if i == 0 { (0.0, 0.0) } else { (0.5, 0.5) };
+        for k in 0..x.len() {
+            xn[k] = x[k] + v[k] * dt + ((0.5 + psi) * a[k] - psi * a_prev[k]) * dt * dt;
+            vn[k] = v[k] + ((1.0 + phi) * a[k] - phi * a_prev[k]) * dt;
+        }
+        let position = start + speed * (i + 1) as f64 * dt;
+        let (fz, fy, r) = accel(&mut track, &xn, &vn, &mut an, position);
+        std::mem::swap(&mut x, &mut xn);
+        std::mem::swap(&mut v, &mut vn);
+        std::mem::swap(&mut a_prev, &mut a);
+        std::mem::swap(&mut a, &mut an);
+        out.vertical.push(fz);
+        out.lateral.push(fy);
+        out.rail_lateral.push(r.lateral_displacement);
+        out.roll.push(r.roll_angle);
+        let fl = (0..track.support_count())
+            .map(|j| track.fastener_lateral_force(RailSide::Left, j).abs())
+            .fold(0.0, f64::max);
+        out.fastener_lateral.push(fl);
+        if track.window_shift_due(position) {
+            track
+                .shift_window(
+                    &mut x[..dofs],
+                    &mut v[..dofs],
+                    &mut a[..dofs],
+                    &mut a_prev[..dofs],
+                    &[(RailSide::Left, position)],
+                )
+                .unwrap();
+        }
+    }
+    out
+}
+
+/// Lateral convergence study (a measurement; `cargo test --release -p vtcd --lib -- --ignored
+/// --nocapture convergence_of_lateral_quantities`): [`lateral_wheel_run`] at 300 km/h on smooth
+/// track, on the broadband vertical profile alone and on the broadband vertical profile plus a
+/// broadband alignment (the same spectrum, 0.1 mm RMS, a different phase set), in the default
+/// 40-m window, against the lateral and torsion floors (vertical floor at its default). Printed
+/// relative to 6 modes per support in both: RMS and peak of the lateral force fluctuation, RMS
+/// lateral rail displacement and roll under the wheel (about their mean), peak lateral fastener
+/// force, and the RMS vertical force fluctuation. `VTCD_STUDY_LATERAL="lat,tor;lat,tor;…"`
+/// replaces the list of floors.
+#[test]
+#[ignore]
+fn convergence_of_lateral_quantities() {
+    let steps = 20_000;
+    let settle = 6000;
+    let fluctuation = |s: &[f64]| {
+        let tail = &s[settle..];
+        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+        let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
+        let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+        (rms, peak)
+    };
+    let stats = |r: &LateralRun| {
+        let (lat_rms, lat_peak) = fluctuation(&r.lateral);
+        let (v_rms, _) = fluctuation(&r.rail_lateral);
+        let (roll_rms, _) = fluctuation(&r.roll);
+        let fast = r.fastener_lateral[settle..]
+            .iter()
+            .fold(0.0f64, |m, x| m.max(*x));
+        let (vert_rms, _) = fluctuation(&r.vertical);
+        [
+            lat_rms,
+            lat_peak,
+            v_rms * 1e9,
+            roll_rms * 1e9,
+            fast,
+            vert_rms,
+        ]
+    };
+    let floors: Vec<(f64, f64)> = std::env::var("VTCD_STUDY_LATERAL")
+        .ok()
+        .map(|s| {
+            s.split(';')
+                .map(|c| {
+                    let v: Vec<f64> = c.split(',').map(|x| x.parse().unwrap()).collect();
+                    (v[0], v[1])
+                })
+                .collect()
+        })
+        .unwrap_or_else(|| {
+            vec![
+                (6.0, 6.0),
+                (4.5, 4.5),
+                (3.0, 4.5),
+                (2.0, 4.5),
+                (0.0, 4.5),
+                (4.5, 3.0),
+                (4.5, 2.0),
+                (4.5, 0.0),
+                (2.0, 3.0),
+                (0.0, 0.0),
+            ]
+        });
+    let alignment = |x: f64| broadband_profile(x + 17.3);
+    let zero = |_: f64| 0.0;
+    let cases: [(&str, &dyn Fn(f64) -> f64, &dyn Fn(f64) -> f64); 3] = [
+        ("smooth", &zero, &zero),
+        ("vertical", &broadband_profile, &zero),
+        ("vert+align", &broadband_profile, &alignment),
+    ];
+    for (name, vertical, lateral) in cases {
+        let mut reference = None;
+        for &(lat, tor) in &floors {
+            let mut p = params_with(64);
+            p.window.lateral_modes_per_support = lat;
+            p.window.torsion_modes_per_support = tor;
+            let s = stats(&lateral_wheel_run(&p, steps, vertical, lateral));
+            let r = *reference.get_or_insert(s);
+            let k = SlabTrack::new(&p, 0.0).unwrap().mode_counts();
+            let rel = |i: usize| 100.0 * (s[i] / r[i] - 1.0);
+            println!(
+                "{name:10} lat {lat:3.1} tor {tor:3.1} (K {}/{}/{}): Fy RMS {:8.2} N ({:+6.2} %), peak {:8.1} N ({:+6.2} %), v RMS {:8.2} nm ({:+6.2} %), roll RMS {:8.2} nrad ({:+6.2} %), lat. fastener max {:7.0} N ({:+6.2} %), Fz RMS {:8.2} N ({:+6.2} %)",
+                k.vertical, k.lateral, k.torsion,
+                s[0], rel(0), s[1], rel(1), s[2], rel(2), s[3], rel(3), s[4], rel(4), s[5], rel(5),
+            );
         }
     }
 }
