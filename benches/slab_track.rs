@@ -14,8 +14,8 @@
 //! three-point stiffness stencil), a ratio that moves less with machine load than the µs.
 //! Each figure is the best of `VTCD_BENCH_REPEAT` runs (default 5). `VTCD_BENCH_PART=default`
 //! times only the default configuration (for `valgrind --tool=callgrind`), and
-//! `VTCD_BENCH_CONFIG=N,modes_per_support,cutoff_Hz` replaces it by another one.
-//! Only the public `SlabTrack` API is used, so the same file measures any version of the track.
+//! `VTCD_BENCH_CONFIG=N,modes_per_support,cutoff_Hz` replaces it by another one (the same floor
+//! in the vertical, lateral and torsion fields). Only the public `SlabTrack` API is used.
 
 // Benchmark code, like tests, may unwrap: a failure here is a broken benchmark, not a model error.
 #![allow(clippy::unwrap_used)]
@@ -202,7 +202,14 @@ fn params(n: usize, per_support: f64, cutoff: f64) -> TrackParams {
     p.window.support_count = n;
     p.window.modes_per_support = per_support;
     p.window.rail_cutoff_frequency = cutoff;
+    // The same floor in every field (the lateral and torsion floors, where the track has them).
+    set_lateral_floors(&mut p, per_support);
     p
+}
+
+fn set_lateral_floors(p: &mut TrackParams, per_support: f64) {
+    p.window.lateral_modes_per_support = per_support;
+    p.window.torsion_modes_per_support = per_support;
 }
 
 fn row(label: &str, p: &TrackParams, repeat: usize, reference: f64) -> f64 {
