@@ -268,17 +268,19 @@ impl ZhaiIntegrator {
             let r = dt / dt_prev;
             (self.params.psi * r, self.params.phi * r)
         };
-        let dt2 = dt * dt;
         let s = &self.state;
-        let rows =
-            s.x.iter()
-                .zip(&s.v)
-                .zip(s.a.iter().zip(&s.a_prev))
-                .zip(self.x_next.iter_mut().zip(self.v_next.iter_mut()));
-        for (((x, v), (a, a_prev)), (x_next, v_next)) in rows {
-            *x_next = x + v * dt + ((0.5 + psi_r) * a - psi_r * a_prev) * dt2;
-            *v_next = v + ((1.0 + phi_r) * a - phi_r * a_prev) * dt;
+        let (x_next, v_next) = (&mut self.x_next, &mut self.v_next);
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU reported AVX2; the body is safe code.
+                unsafe { predict_avx2(s, x_next, v_next, dt, psi_r, phi_r) };
+            } else {
+                predict(s, x_next, v_next, dt, psi_r, phi_r);
+            }
         }
+        #[cfg(not(target_arch = "x86_64"))]
+        predict(s, x_next, v_next, dt, psi_r, phi_r);
         system
             .accelerations(t_next, &self.x_next, &self.v_next, &mut self.a_next)
             .map_err(StepError::System)?;
@@ -373,6 +375,37 @@ impl ZhaiIntegrator {
         self.initialized = true;
         Ok(())
     }
+}
+
+/// The predictor X_{n+1}, V_{n+1} from X_n, V_n, A_n, A_{n−1} (one fused pass over the four
+/// vectors).
+#[inline(always)]
+fn predict(s: &ZhaiState, x_next: &mut [f64], v_next: &mut [f64], dt: f64, psi_r: f64, phi_r: f64) {
+    let dt2 = dt * dt;
+    let rows =
+        s.x.iter()
+            .zip(&s.v)
+            .zip(s.a.iter().zip(&s.a_prev))
+            .zip(x_next.iter_mut().zip(v_next.iter_mut()));
+    for (((x, v), (a, a_prev)), (x_next, v_next)) in rows {
+        *x_next = x + v * dt + ((0.5 + psi_r) * a - psi_r * a_prev) * dt2;
+        *v_next = v + ((1.0 + phi_r) * a - phi_r * a_prev) * dt;
+    }
+}
+
+/// [`predict`] compiled with AVX2: the same IEEE-754 operations in the same order four lanes
+/// wide (Rust neither fuses a·b + c nor reassociates), so bit-identical (tested).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn predict_avx2(
+    s: &ZhaiState,
+    x_next: &mut [f64],
+    v_next: &mut [f64],
+    dt: f64,
+    psi_r: f64,
+    phi_r: f64,
+) {
+    predict(s, x_next, v_next, dt, psi_r, phi_r);
 }
 
 fn invalid(name: &'static str, value: f64, expected: &'static str) -> IntegratorError {
@@ -746,5 +779,41 @@ mod tests {
         integ.set_state(&saved).unwrap();
         integ.step(&mut sys, 0.115, 0.015).unwrap();
         assert_eq!(integ.state(), &after);
+    }
+
+    /// The AVX2 predictor against the portable one (oracle: the portable loop, the same
+    /// operations in the same order): bit for bit on 1003 DOFs (not a multiple of 4, so the
+    /// remainder path runs too), with a step-size ratio r ≠ 1.
+    #[test]
+    fn avx2_predictor_is_bit_identical() {
+        let n = 1003;
+        let f = |c: f64| {
+            (0..n)
+                .map(|i| (c * i as f64).sin() * 1e-3)
+                .collect::<Vec<f64>>()
+        };
+        let s = ZhaiState {
+            x: f(0.3),
+            v: f(0.7),
+            a: f(1.1),
+            a_prev: f(1.9),
+            dt_prev: 1e-5,
+            steps: 3,
+        };
+        let (mut x0, mut v0) = (vec![0.0; n], vec![0.0; n]);
+        predict(&s, &mut x0, &mut v0, 1.3e-5, 0.65, 0.65);
+        assert!(x0.iter().chain(&v0).any(|e| *e != 0.0));
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                let (mut x1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+                // SAFETY: AVX2 was detected.
+                unsafe { predict_avx2(&s, &mut x1, &mut v1, 1.3e-5, 0.65, 0.65) };
+                for i in 0..n {
+                    assert_eq!(x0[i].to_bits(), x1[i].to_bits(), "x {i}");
+                    assert_eq!(v0[i].to_bits(), v1[i].to_bits(), "v {i}");
+                }
+            }
+        }
     }
 }

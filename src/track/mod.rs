@@ -14,6 +14,7 @@
 
 pub mod params;
 pub mod rail;
+pub(crate) mod simd;
 pub mod sine_transform;
 pub mod slab;
 pub mod slab_track;

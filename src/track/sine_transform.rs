@@ -107,6 +107,7 @@ impl SineTransform {
     /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N}, unscaled).
     /// The first two stages (twiddles 1 and ∓i) are written out; the others run over contiguous
     /// per-stage twiddles, with split slices instead of indexed access.
+    #[inline(always)]
     fn fft(
         work: &mut [Complex],
         stage_twiddle: &[Complex],
@@ -172,6 +173,7 @@ impl SineTransform {
     }
 
     /// DST-II of two real vectors: `out[k−1] = Σ_j x[j]·sin(π·k·(2j+1)/(2N))`, k = 1..N.
+    #[inline(always)]
     pub fn forward_pair(
         &mut self,
         xa: &[f64],
@@ -217,6 +219,7 @@ impl SineTransform {
     }
 
     /// DST-III of two real coefficient vectors: `out[j] = Σ_{k=1..N} c[k−1]·sin(π·k·(2j+1)/(2N))`.
+    #[inline(always)]
     pub fn inverse_pair(
         &mut self,
         ca: &[f64],
@@ -295,6 +298,7 @@ pub fn fold_mode(k: usize, n: usize) -> Option<(usize, f64)> {
 /// DST index i + 1 (target.len() = N): the fold pattern written as contiguous runs (modes 1..N
 /// forward, N+1..2N−1 backward, then the same with sign −1 from 2N+1, period 4N), so the loops
 /// vectorise and need no index table.
+#[inline(always)]
 pub fn fold_add(target: &mut [f64], src: &[f64]) {
     let n = target.len();
     if n == 0 {
@@ -317,6 +321,7 @@ pub fn fold_add(target: &mut [f64], src: &[f64]) {
 
 /// The transpose of [`fold_add`] with a weight per mode: `dst[k−1] += scale·weight[k−1]·sign_k·
 /// src[index_k]` for k = 1..=dst.len() (modes that vanish at the supports get nothing).
+#[inline(always)]
 pub fn unfold_add(dst: &mut [f64], src: &[f64], weight: &[f64], scale: f64) {
     let n = src.len();
     if n == 0 {

@@ -88,6 +88,7 @@
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
+use super::simd::Kernel;
 use super::sine_transform::{fold_add, unfold_add, SineTransform};
 use super::slab::{PlateSpec, SlabModes};
 use super::TrackError;
@@ -293,6 +294,8 @@ pub struct SlabTrack {
     point_slope: Vec<f64>,
     /// Local position [m] whose mode values `point_sine`, `point_slope` hold (NaN: none).
     point_at: f64,
+    /// Compiled version of the hot loops (AVX2 where the CPU has it; bit-identical results).
+    kernel: Kernel,
 }
 
 impl SlabTrack {
@@ -477,6 +480,7 @@ impl SlabTrack {
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
+            kernel: Kernel::detect(),
         })
     }
 
@@ -727,9 +731,38 @@ impl SlabTrack {
                 expected: self.load_modes_at.len().min(out.len()),
             });
         }
+        match self.kernel {
+            Kernel::Portable => self.evaluate_contacts_body(x, v, points, out),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.evaluate_contacts_avx2(x, v, points, out) },
+        }
+    }
+
+    /// [`Self::evaluate_contacts_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn evaluate_contacts_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        points: &[(RailSide, f64)],
+        out: &mut [RailPointState],
+    ) -> Result<(), TrackError> {
+        self.evaluate_contacts_body(x, v, points, out)
+    }
+
+    #[inline(always)]
+    fn evaluate_contacts_body(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        points: &[(RailSide, f64)],
+        out: &mut [RailPointState],
+    ) -> Result<(), TrackError> {
         let kmax = self.wavenumber.len();
         for (i, (&(rail, position), o)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *o = self.rail_at(x, v, rail, position)?;
+            *o = self.rail_at_body(x, v, rail, position)?;
             let local = position - self.origin;
             if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
                 row.copy_from_slice(&self.point_sine);
@@ -744,6 +777,35 @@ impl SlabTrack {
     /// The rail's displacement, slope, roll and their rates at absolute position `position` [m] on
     /// `rail`, for track positions `x` and velocities `v`. O(K), allocation-free.
     pub fn rail_at(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        position: f64,
+    ) -> Result<RailPointState, TrackError> {
+        match self.kernel {
+            Kernel::Portable => self.rail_at_body(x, v, rail, position),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.rail_at_avx2(x, v, rail, position) },
+        }
+    }
+
+    /// [`Self::rail_at_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn rail_at_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        position: f64,
+    ) -> Result<RailPointState, TrackError> {
+        self.rail_at_body(x, v, rail, position)
+    }
+
+    #[inline(always)]
+    fn rail_at_body(
         &mut self,
         x: &[f64],
         v: &[f64],
@@ -832,7 +894,34 @@ impl SlabTrack {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), TrackError> {
-        self.forces(x, v, a, true)?;
+        match self.kernel {
+            Kernel::Portable => self.accelerations_body(x, v, a),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.accelerations_avx2(x, v, a) },
+        }
+    }
+
+    /// [`Self::accelerations_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn accelerations_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), TrackError> {
+        self.accelerations_body(x, v, a)
+    }
+
+    #[inline(always)]
+    fn accelerations_body(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), TrackError> {
+        self.forces_body(x, v, a, true)?;
         for (ai, m) in a.iter_mut().zip(&self.inverse_mass) {
             *ai *= m;
         }
@@ -843,6 +932,42 @@ impl SlabTrack {
     /// written (no clearing pass): rail internal forces and slab mortar forces first, then the pad
     /// and wheel loads are added.
     fn forces(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        with_loads: bool,
+    ) -> Result<(), TrackError> {
+        match self.kernel {
+            Kernel::Portable => self.forces_body(x, v, f, with_loads),
+            // SAFETY: `Kernel::Avx2` is only set after the CPU reported AVX2; the body is safe
+            // code.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.forces_avx2(x, v, f, with_loads) },
+        }
+    }
+
+    /// [`Self::forces_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn forces_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        with_loads: bool,
+    ) -> Result<(), TrackError> {
+        self.forces_body(x, v, f, with_loads)
+    }
+
+    /// Which compiled version of the hot loops runs (tests compare them).
+    #[cfg(test)]
+    pub(crate) fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = kernel;
+    }
+
+    #[inline(always)]
+    fn forces_body(
         &mut self,
         x: &[f64],
         v: &[f64],
@@ -1541,6 +1666,7 @@ fn solve_in_place(g: &mut [f64], rhs: &mut [f64], m: usize) {
 
 /// The five fields of one rail's slice (q_w, p_w, q_v, p_v, r with K_v, K_v, K_l, K_l, K_t
 /// entries); empty slices where `s` is too short.
+#[inline(always)]
 fn rail_fields(s: &[f64], kv: usize, kl: usize, kt: usize) -> [&[f64]; 5] {
     let mut out: [&[f64]; 5] = [&[]; 5];
     let mut rest = s;
@@ -1553,6 +1679,7 @@ fn rail_fields(s: &[f64], kv: usize, kl: usize, kt: usize) -> [&[f64]; 5] {
 }
 
 /// [`rail_fields`] for a mutable slice.
+#[inline(always)]
 fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64]; 5] {
     let mut out: [&mut [f64]; 5] = Default::default();
     let mut rest = s;
@@ -1567,6 +1694,7 @@ fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64
 }
 
 /// `f[k] += a·y1[k] + b·y2[k]` over the common length.
+#[inline(always)]
 fn add_two(f: &mut [f64], y1: &[f64], y2: &[f64], a: f64, b: f64) {
     for ((fe, p), q) in f.iter_mut().zip(y1).zip(y2) {
         *fe += a * p + b * q;
@@ -1623,6 +1751,7 @@ fn project(
 }
 
 /// `s[start..start + count]`, or empty when out of range.
+#[inline(always)]
 fn sub(s: &[f64], start: usize, count: usize) -> &[f64] {
     s.get(start..start + count).unwrap_or(&[])
 }
@@ -1638,6 +1767,7 @@ fn sinc(z: f64) -> f64 {
 
 /// Σ a_i·b_i over the common length, with 8 independent partial sums (a single running sum would
 /// be bound by the add latency, ~4× slower).
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]));
@@ -1660,6 +1790,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
 /// rounding drift stays ~1e-14.
+#[inline(always)]
 fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
     // Lanes m = 0..8 hold mode m + 1: powers of e^{iα} (7 rotations, error ~1e-16 each).
     let (s1, c1) = alpha.sin_cos();
@@ -1711,6 +1842,7 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
 }
 
 /// `dst = lanes` for a full block of 8, element by element for the last, shorter one.
+#[inline(always)]
 fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
     match <&mut [f64; 8]>::try_from(&mut *dst) {
         Ok(full) => *full = *lanes,
@@ -1720,6 +1852,7 @@ fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
 
 /// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
 /// over a field gives its displacement, rate and slope at a point.
+#[inline(always)]
 fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
     let n = q.len().min(dq.len()).min(y.len()).min(dy.len());
     let (q, dq, y, dy) = (

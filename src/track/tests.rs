@@ -1804,3 +1804,65 @@ fn convergence_of_lateral_quantities() {
         }
     }
 }
+
+/// The AVX2 build of the hot loops against the portable one (oracle: the portable code; both
+/// perform the same IEEE-754 operations in the same order, see `track::simd`): contact states,
+/// accelerations and the largest pad force of the default track under 8 loads at a non-trivial
+/// state, bit for bit. On a CPU without AVX2 only the portable kernel runs (nothing to compare).
+#[test]
+fn avx2_and_portable_kernels_agree_bit_for_bit() {
+    use super::simd::Kernel;
+    let mut portable = SlabTrack::new(&TrackParams::default(), 0.0).unwrap();
+    let n = portable.dof_count();
+    let x: Vec<f64> = (0..n)
+        .map(|i| 1e-6 * ((0.37 * i as f64).sin() + 0.1))
+        .collect();
+    let v: Vec<f64> = (0..n).map(|i| 1e-4 * (0.91 * i as f64).cos()).collect();
+    let centre = 0.5 * portable.window_length() + 0.3;
+    let points: Vec<(RailSide, f64)> = [-10.0, -7.5, 7.5, 10.0]
+        .iter()
+        .flat_map(|o| [(RailSide::Left, centre + o), (RailSide::Right, centre + o)])
+        .collect();
+    let run = |track: &mut SlabTrack| {
+        let mut states = vec![RailPointState::default(); points.len()];
+        track
+            .evaluate_contacts(&x, &v, &points, &mut states)
+            .unwrap();
+        let loads: Vec<ContactLoad> = points
+            .iter()
+            .zip(&states)
+            .map(|(&(rail, position), s)| ContactLoad {
+                rail,
+                position,
+                vertical_force: 70e3 - 1e9 * s.vertical_displacement,
+                lateral_force: 5e3 + 1e8 * s.lateral_displacement,
+                roll_moment: 300.0 - 1e6 * s.roll_angle,
+            })
+            .collect();
+        track.set_contact_loads(&loads).unwrap();
+        let mut a = vec![0.0; n];
+        track.accelerations(0.0, &x, &v, &mut a).unwrap();
+        (states, a, track.fastener_force_max())
+    };
+    let mut fast = portable.clone();
+    portable.set_kernel(Kernel::Portable);
+    let (s0, a0, f0) = run(&mut portable);
+    assert!(a0.iter().all(|a| a.is_finite()) && f0 > 0.0);
+    if Kernel::detect() == Kernel::Portable {
+        println!("no AVX2 on this CPU: only the portable kernel ran");
+        return;
+    }
+    fast.set_kernel(Kernel::detect());
+    let (s1, a1, f1) = run(&mut fast);
+    assert_eq!(f0.to_bits(), f1.to_bits());
+    for (p, q) in s0.iter().zip(&s1) {
+        assert_eq!(format!("{p:?}"), format!("{q:?}"));
+        assert_eq!(p, q);
+    }
+    let differing = a0
+        .iter()
+        .zip(&a1)
+        .filter(|(p, q)| p.to_bits() != q.to_bits())
+        .count();
+    assert_eq!(differing, 0, "{differing} of {n} accelerations differ");
+}

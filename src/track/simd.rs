@@ -1,0 +1,34 @@
+//! Which compiled version of the track's hot loops runs: the baseline x86-64 (SSE2) build or the
+//! same Rust code compiled a second time with AVX2 enabled, chosen at run time (the FMU runs on
+//! any x86-64).
+//!
+//! The AVX2 versions are not hand-written intrinsics: each hot function has one body, marked
+//! `#[inline(always)]`, instantiated once in a plain function and once in a
+//! `#[target_feature(enable = "avx2")]` one, where the compiler vectorises the same loops four
+//! lanes wide instead of two. Rust never contracts a·b + c into a fused multiply–add or
+//! reassociates floating-point operations, so both versions perform the same IEEE-754
+//! operations in the same order and their results are bit-identical (tested:
+//! `avx2_and_portable_kernels_agree_bit_for_bit`).
+
+/// A compiled version of the hot loops.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kernel {
+    /// Compiled for the baseline target.
+    Portable,
+    /// Compiled with AVX2 enabled (x86-64 CPUs that report it).
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+}
+
+impl Kernel {
+    /// The fastest version this CPU runs (a cached feature test).
+    pub(crate) fn detect() -> Kernel {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                return Kernel::Avx2;
+            }
+        }
+        Kernel::Portable
+    }
+}
