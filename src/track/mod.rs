@@ -12,6 +12,7 @@
 //! diagonal mass vector); a window of fixed length moves with the vehicle by whole slab pitches
 //! ([`slab_track::SlabTrack::shift_window`]).
 
+mod avx2;
 pub mod params;
 pub mod rail;
 pub(crate) mod simd;

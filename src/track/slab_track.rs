@@ -840,11 +840,11 @@ impl SlabTrack {
         let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
         let (w, dw, sw) = {
             let (q, dq) = field(vq, kv);
-            dot3(q, dq, y, dy)
+            dot3(self.kernel, q, dq, y, dy)
         };
         let (l, dl, sl) = {
             let (q, dq) = field(lq, kl);
-            dot3(q, dq, y, dy)
+            dot3(self.kernel, q, dq, y, dy)
         };
         let (t, dt) = {
             let (q, dq) = field(tq, kt);
@@ -1772,9 +1772,8 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]));
     let mut acc = [0.0; 8];
-    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
+    let ((ca, ra), (cb, rb)) = (a.as_chunks::<8>(), b.as_chunks::<8>());
+    for (x, y) in ca.iter().zip(cb) {
         for ((s, p), q) in acc.iter_mut().zip(x).zip(y) {
             *s += p * q;
         }
@@ -1851,9 +1850,10 @@ fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
 }
 
 /// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
-/// over a field gives its displacement, rate and slope at a point.
+/// over a field gives its displacement, rate and slope at a point. Blocks of 4 as arrays
+/// (`as_chunks`), so the loop has one counter and no per-block length checks.
 #[inline(always)]
-fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
+fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
     let n = q.len().min(dq.len()).min(y.len()).min(dy.len());
     let (q, dq, y, dy) = (
         q.get(..n).unwrap_or(&[]),
@@ -1861,34 +1861,29 @@ fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
         y.get(..n).unwrap_or(&[]),
         dy.get(..n).unwrap_or(&[]),
     );
-    let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-    let (cq, cd, cy, cs) = (
-        q.chunks_exact(4),
-        dq.chunks_exact(4),
-        y.chunks_exact(4),
-        dy.chunks_exact(4),
+    let ((cq, rq), (cd, rd), (cy, ry), (cs, rs)) = (
+        q.as_chunks::<4>(),
+        dq.as_chunks::<4>(),
+        y.as_chunks::<4>(),
+        dy.as_chunks::<4>(),
     );
-    let (rq, rd, ry, rs) = (
-        cq.remainder(),
-        cd.remainder(),
-        cy.remainder(),
-        cs.remainder(),
-    );
-    for (((q4, d4), y4), s4) in cq.zip(cd).zip(cy).zip(cs) {
-        if let (Ok(q4), Ok(d4), Ok(y4), Ok(s4)) = (
-            <&[f64; 4]>::try_from(q4),
-            <&[f64; 4]>::try_from(d4),
-            <&[f64; 4]>::try_from(y4),
-            <&[f64; 4]>::try_from(s4),
-        ) {
-            for l in 0..4 {
-                a0[l] += q4[l] * y4[l];
-                a1[l] += d4[l] * y4[l];
-                a2[l] += q4[l] * s4[l];
+    let lanes = match kernel {
+        Kernel::Portable => {
+            let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+            for (((q4, d4), y4), s4) in cq.iter().zip(cd).zip(cy).zip(cs) {
+                for l in 0..4 {
+                    a0[l] += q4[l] * y4[l];
+                    a1[l] += d4[l] * y4[l];
+                    a2[l] += q4[l] * s4[l];
+                }
             }
+            [a0, a1, a2]
         }
-    }
-    let mut sums = [a0, a1, a2].map(|a| (a[0] + a[2]) + (a[1] + a[3]));
+        // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx2 => unsafe { super::avx2::dot3_blocks(cq, cd, cy, cs) },
+    };
+    let mut sums = lanes.map(|a| (a[0] + a[2]) + (a[1] + a[3]));
     for (((qk, dk), yk), sk) in rq.iter().zip(rd).zip(ry).zip(rs) {
         sums[0] += qk * yk;
         sums[1] += dk * yk;
