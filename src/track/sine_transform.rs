@@ -199,14 +199,7 @@ impl SineTransform {
         // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m),
         // stored at DST-II index k = N − m, i.e. out[N − 1 − m].
         let work = &self.work;
-        // conj(V_{(N−m) mod N}): V_0 for m = 0, then V_{N−1}, V_{N−2}, …
-        let mirrored = work.first().into_iter().chain(work.iter().skip(1).rev());
-        let rows = work
-            .iter()
-            .zip(mirrored)
-            .zip(&self.quarter)
-            .zip(out_a.iter_mut().rev().zip(out_b.iter_mut().rev()));
-        for (((&z, zm), &q), (oa, ob)) in rows {
+        let post = |z: Complex, zm: &Complex, q: &Complex, oa: &mut f64, ob: &mut f64| {
             let zc = zm.conj();
             // V_a = (z + zc)/2, V_b = (z − zc)/(2i); Re(q·V).
             let (sr, si) = (0.5 * (z.re + zc.re), 0.5 * (z.im + zc.im));
@@ -214,6 +207,31 @@ impl SineTransform {
             *oa = q.re * sr - q.im * si;
             // V_b = (di, −dr)
             *ob = q.re * di + q.im * dr;
+        };
+        // conj(V_{(N−m) mod N}): V_0 for m = 0, then V_{N−1}, V_{N−2}, …
+        let (out_a_front, out_a_last) = out_a.split_at_mut(n - 1);
+        let (out_b_front, out_b_last) = out_b.split_at_mut(n - 1);
+        if let (Some(z), Some(q), Some(oa), Some(ob)) = (
+            work.first(),
+            self.quarter.first(),
+            out_a_last.first_mut(),
+            out_b_last.first_mut(),
+        ) {
+            post(*z, z, q, oa, ob);
+        }
+        let tail = work.get(1..).unwrap_or(&[]);
+        let rows = tail
+            .iter()
+            .zip(tail.iter().rev())
+            .zip(self.quarter.get(1..).unwrap_or(&[]))
+            .zip(
+                out_a_front
+                    .iter_mut()
+                    .rev()
+                    .zip(out_b_front.iter_mut().rev()),
+            );
+        for (((&z, zm), q), (oa, ob)) in rows {
+            post(z, zm, q, oa, ob);
         }
         Ok(())
     }
@@ -232,32 +250,32 @@ impl SineTransform {
         // d_m = c_{N−m} (m = 0..N−1) are DCT-III coefficients; with X̃_0 = 2·d_0, X̃_m = d_m,
         // W_m = e^{+iπm/2N}·(X̃_m − i·X̃_{N−m}) (X̃_N = 0) and u = ½·IFFT_unscaled(W).
         // X̃_m = c[N−1−m] (reversed c), X̃_{N−m} = c[m−1] for m ≥ 1.
-        let rows = self
-            .work
-            .iter_mut()
-            .zip(&self.quarter)
-            .zip(ca.iter().rev().zip(cb.iter().rev()))
-            .enumerate();
-        for (m, ((s, q), (&xa, &xb))) in rows {
-            let (ya, yb) = if m == 0 {
-                (0.0, 0.0)
-            } else {
-                (
-                    ca.get(m - 1).copied().unwrap_or(0.0),
-                    cb.get(m - 1).copied().unwrap_or(0.0),
-                )
-            };
-            let (xa, xb) = if m == 0 {
-                (2.0 * xa, 2.0 * xb)
-            } else {
-                (xa, xb)
-            };
-            // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}.
+        // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}; then
+        // W_a + i·W_b.
+        let pre = |q: &Complex, xa: f64, xb: f64, ya: f64, yb: f64| {
             let (qr, qi) = (q.re, -q.im);
             let wa = Complex::new(qr * xa + qi * ya, qi * xa - qr * ya);
             let wb = Complex::new(qr * xb + qi * yb, qi * xb - qr * yb);
-            // W_a + i·W_b
-            *s = Complex::new(wa.re - wb.im, wa.im + wb.re);
+            Complex::new(wa.re - wb.im, wa.im + wb.re)
+        };
+        let (head, rest) = self.work.split_at_mut(1);
+        if let (Some(s), Some(q), Some(&xa), Some(&xb)) =
+            (head.first_mut(), self.quarter.first(), ca.last(), cb.last())
+        {
+            *s = pre(q, 2.0 * xa, 2.0 * xb, 0.0, 0.0);
+        }
+        // m ≥ 1: X̃_m = c[N−1−m], X̃_{N−m} = c[m−1].
+        let (ca_front, cb_front) = (
+            ca.get(..n - 1).unwrap_or(&[]),
+            cb.get(..n - 1).unwrap_or(&[]),
+        );
+        let rows = rest
+            .iter_mut()
+            .zip(self.quarter.get(1..).unwrap_or(&[]))
+            .zip(ca_front.iter().rev().zip(cb_front.iter().rev()))
+            .zip(ca_front.iter().zip(cb_front));
+        for (((s, q), (&xa, &xb)), (&ya, &yb)) in rows {
+            *s = pre(q, xa, xb, ya, yb);
         }
         Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, true);
         let (front, back) = self.work.split_at(n / 2);
