@@ -9,11 +9,15 @@
 
 use std::arch::x86_64::*;
 
-/// Four f64 from an array (one unaligned load; safe, no pointer).
+/// Four f64 from a block of 4 (one unaligned load; safe, no pointer; zeros past a shorter
+/// slice, which callers never pass).
 #[inline]
 #[target_feature(enable = "avx2")]
-fn load(x: &[f64; 4]) -> __m256d {
-    _mm256_set_pd(x[3], x[2], x[1], x[0])
+fn load(x: &[f64]) -> __m256d {
+    match x {
+        [a, b, c, d, ..] => _mm256_set_pd(*d, *c, *b, *a),
+        _ => _mm256_setzero_pd(),
+    }
 }
 
 /// All four lanes of `v`.
@@ -31,22 +35,28 @@ fn lanes_of(v: __m256d) -> [f64; 4] {
 }
 
 /// The block part of the portable `dot3`: per lane l, a0[l] += q[l]·y[l], a1[l] += q̇[l]·y[l],
-/// a2[l] += q[l]·y′[l] over the blocks, from zero; returns the three lane arrays.
+/// a2[l] += q[l]·y′[l] over the first `blocks` blocks of 4, from zero; returns the three lane
+/// arrays.
 #[inline]
 #[target_feature(enable = "avx2")]
-pub(super) fn dot3_blocks(
-    q: &[[f64; 4]],
-    dq: &[[f64; 4]],
-    y: &[[f64; 4]],
-    dy: &[[f64; 4]],
+pub(super) fn dot3_blocks<'a>(
+    q: &'a [f64],
+    dq: &'a [f64],
+    y: &'a [f64],
+    dy: &'a [f64],
+    blocks: usize,
 ) -> [[f64; 4]; 3] {
     let (mut a0, mut a1, mut a2) = (
         _mm256_setzero_pd(),
         _mm256_setzero_pd(),
         _mm256_setzero_pd(),
     );
-    for (((q4, d4), y4), s4) in q.iter().zip(dq).zip(y).zip(dy) {
-        let (q4, d4, y4, s4) = (load(q4), load(d4), load(y4), load(s4));
+    let len = 4 * blocks;
+    let part = |s: &'a [f64]| s.get(..len).unwrap_or(&[]).chunks_exact(4);
+    let rows = part(q).zip(part(dq)).zip(part(y)).zip(part(dy));
+    for (((q4, d4), y4), s4) in rows {
+        let (q4, d4) = (load(q4), load(d4));
+        let (y4, s4) = (load(y4), load(s4));
         a0 = _mm256_add_pd(a0, _mm256_mul_pd(q4, y4));
         a1 = _mm256_add_pd(a1, _mm256_mul_pd(d4, y4));
         a2 = _mm256_add_pd(a2, _mm256_mul_pd(q4, s4));

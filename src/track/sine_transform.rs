@@ -11,6 +11,7 @@
 //! (real and imaginary parts), so the two rails cost one FFT per field. N must be a power of two
 //! (radix-2 FFT). Nothing is allocated after [`SineTransform::new`].
 
+use super::simd::Kernel;
 use super::TrackError;
 use std::f64::consts::PI;
 
@@ -53,6 +54,8 @@ pub struct SineTransform {
     /// e^{−iπ·m/(2N)}, m = 0..N (Makhoul's quarter-wave twiddles).
     quarter: Vec<Complex>,
     work: Vec<Complex>,
+    /// Compiled version of the butterfly loop (AVX2 where the CPU has it; the same bits).
+    kernel: Kernel,
 }
 
 impl SineTransform {
@@ -91,6 +94,7 @@ impl SineTransform {
             swaps,
             quarter,
             work: vec![Complex::default(); n],
+            kernel: Kernel::detect(),
         })
     }
 
@@ -113,6 +117,7 @@ impl SineTransform {
         stage_twiddle: &[Complex],
         swaps: &[(usize, usize)],
         inverse: bool,
+        kernel: Kernel,
     ) {
         let n = work.len();
         for &(i, j) in swaps {
@@ -148,12 +153,11 @@ impl SineTransform {
             let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
             for block in work.chunks_exact_mut(2 * half) {
                 let (lo, hi) = block.split_at_mut(half);
-                for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(twiddle) {
-                    let w = Complex::new(w.re, sign * w.im);
-                    let t = w.mul(*b);
-                    let x = *a;
-                    *a = x.add(t);
-                    *b = x.sub(t);
+                match kernel {
+                    Kernel::Portable => butterflies(lo, hi, twiddle, sign),
+                    // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+                    #[cfg(target_arch = "x86_64")]
+                    Kernel::Avx2 => unsafe { butterflies_avx2(lo, hi, twiddle, sign) },
                 }
             }
             offset += half;
@@ -195,7 +199,13 @@ impl SineTransform {
                 }
             }
         }
-        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, false);
+        Self::fft(
+            &mut self.work,
+            &self.stage_twiddle,
+            &self.swaps,
+            false,
+            self.kernel,
+        );
         // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m),
         // stored at DST-II index k = N − m, i.e. out[N − 1 − m].
         let work = &self.work;
@@ -277,7 +287,13 @@ impl SineTransform {
         for (((s, q), (&xa, &xb)), (&ya, &yb)) in rows {
             *s = pre(q, xa, xb, ya, yb);
         }
-        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, true);
+        Self::fft(
+            &mut self.work,
+            &self.stage_twiddle,
+            &self.swaps,
+            true,
+            self.kernel,
+        );
         let (front, back) = self.work.split_at(n / 2);
         let outs = out_a.chunks_exact_mut(2).zip(out_b.chunks_exact_mut(2));
         for ((even, odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(outs) {
@@ -290,6 +306,73 @@ impl SineTransform {
             }
         }
         Ok(())
+    }
+}
+
+/// One radix-2 stage on a block: a ← a + w·b, b ← a − w·b with w = (w.re, sign·w.im).
+#[inline(always)]
+fn butterflies(lo: &mut [Complex], hi: &mut [Complex], twiddle: &[Complex], sign: f64) {
+    for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(twiddle) {
+        let w = Complex::new(w.re, sign * w.im);
+        let t = w.mul(*b);
+        let x = *a;
+        *a = x.add(t);
+        *b = x.sub(t);
+    }
+}
+
+/// [`butterflies`] with AVX2, two butterflies per vector: the same products, differences and
+/// sums per component in the same order (w·b as (w.re·b.re − w.im·b.im, w.re·b.im + w.im·b.re)
+/// by one addsub, sign·w.im as w.im·sign, w.re·1), so bit-identical. No raw pointer.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2")]
+fn butterflies_avx2(lo: &mut [Complex], hi: &mut [Complex], twiddle: &[Complex], sign: f64) {
+    use std::arch::x86_64::*;
+    let load = |c: &[Complex; 2]| _mm256_set_pd(c[1].im, c[1].re, c[0].im, c[0].re);
+    let store = |c: &mut [Complex; 2], v: __m256d| {
+        let low = _mm256_castpd256_pd128(v);
+        let high = _mm256_extractf128_pd::<1>(v);
+        c[0] = Complex::new(_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)));
+        c[1] = Complex::new(
+            _mm_cvtsd_f64(high),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
+        );
+    };
+    let signs = _mm256_set_pd(sign, 1.0, sign, 1.0);
+    let pairs = lo.len().min(hi.len()).min(twiddle.len()) / 2;
+    let (lo2, lo_rest) = lo.split_at_mut(2 * pairs);
+    let (hi2, hi_rest) = hi.split_at_mut(2 * pairs);
+    let (tw2, tw_rest) = twiddle.split_at(2 * pairs);
+    let rows = lo2
+        .chunks_exact_mut(2)
+        .zip(hi2.chunks_exact_mut(2))
+        .zip(tw2.chunks_exact(2))
+        .filter_map(|((a, b), w)| {
+            Some((
+                <&mut [Complex; 2]>::try_from(a).ok()?,
+                <&mut [Complex; 2]>::try_from(b).ok()?,
+                <&[Complex; 2]>::try_from(w).ok()?,
+            ))
+        });
+    for (a, b, w) in rows {
+        let (av, bv) = (load(a), load(b));
+        let wv = _mm256_mul_pd(load(w), signs);
+        let w_re = _mm256_movedup_pd(wv);
+        let w_im = _mm256_permute_pd::<0b1111>(wv);
+        let b_swapped = _mm256_permute_pd::<0b0101>(bv);
+        let t = _mm256_addsub_pd(_mm256_mul_pd(w_re, bv), _mm256_mul_pd(w_im, b_swapped));
+        store(a, _mm256_add_pd(av, t));
+        store(b, _mm256_sub_pd(av, t));
+    }
+    butterflies(lo_rest, hi_rest, tw_rest, sign);
+}
+
+/// Sets the compiled version of the butterfly loop (tests compare them).
+#[cfg(test)]
+impl SineTransform {
+    pub(crate) fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = kernel;
     }
 }
 

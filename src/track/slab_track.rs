@@ -964,6 +964,7 @@ impl SlabTrack {
     #[cfg(test)]
     pub(crate) fn set_kernel(&mut self, kernel: Kernel) {
         self.kernel = kernel;
+        self.transform.set_kernel(kernel);
     }
 
     #[inline(always)]
@@ -1772,8 +1773,9 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]));
     let mut acc = [0.0; 8];
-    let ((ca, ra), (cb, rb)) = (a.as_chunks::<8>(), b.as_chunks::<8>());
-    for (x, y) in ca.iter().zip(cb) {
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
         for ((s, p), q) in acc.iter_mut().zip(x).zip(y) {
             *s += p * q;
         }
@@ -1849,9 +1851,17 @@ fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
     }
 }
 
+/// Block b (elements 4b..4b+4) of `s` as an array; zeros past the end (callers stay inside).
+#[inline(always)]
+pub(super) fn block4(s: &[f64], b: usize) -> &[f64; 4] {
+    match s.get(4 * b..4 * b + 4).map(<&[f64; 4]>::try_from) {
+        Some(Ok(block)) => block,
+        _ => &[0.0; 4],
+    }
+}
+
 /// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
-/// over a field gives its displacement, rate and slope at a point. Blocks of 4 as arrays
-/// (`as_chunks`), so the loop has one counter and no per-block length checks.
+/// over a field gives its displacement, rate and slope at a point.
 #[inline(always)]
 fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
     let n = q.len().min(dq.len()).min(y.len()).min(dy.len());
@@ -1861,16 +1871,12 @@ fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f
         y.get(..n).unwrap_or(&[]),
         dy.get(..n).unwrap_or(&[]),
     );
-    let ((cq, rq), (cd, rd), (cy, ry), (cs, rs)) = (
-        q.as_chunks::<4>(),
-        dq.as_chunks::<4>(),
-        y.as_chunks::<4>(),
-        dy.as_chunks::<4>(),
-    );
+    let blocks = n / 4;
     let lanes = match kernel {
         Kernel::Portable => {
             let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-            for (((q4, d4), y4), s4) in cq.iter().zip(cd).zip(cy).zip(cs) {
+            for b in 0..blocks {
+                let (q4, d4, y4, s4) = (block4(q, b), block4(dq, b), block4(y, b), block4(dy, b));
                 for l in 0..4 {
                     a0[l] += q4[l] * y4[l];
                     a1[l] += d4[l] * y4[l];
@@ -1881,9 +1887,16 @@ fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f
         }
         // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
         #[cfg(target_arch = "x86_64")]
-        Kernel::Avx2 => unsafe { super::avx2::dot3_blocks(cq, cd, cy, cs) },
+        Kernel::Avx2 => unsafe { super::avx2::dot3_blocks(q, dq, y, dy, blocks) },
     };
     let mut sums = lanes.map(|a| (a[0] + a[2]) + (a[1] + a[3]));
+    let from = 4 * blocks;
+    let (rq, rd, ry, rs) = (
+        q.get(from..).unwrap_or(&[]),
+        dq.get(from..).unwrap_or(&[]),
+        y.get(from..).unwrap_or(&[]),
+        dy.get(from..).unwrap_or(&[]),
+    );
     for (((qk, dk), yk), sk) in rq.iter().zip(rd).zip(ry).zip(rs) {
         sums[0] += qk * yk;
         sums[1] += dk * yk;

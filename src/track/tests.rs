@@ -1781,7 +1781,8 @@ fn convergence_of_lateral_quantities() {
         });
     let alignment = |x: f64| broadband_profile(x + 17.3);
     let zero = |_: f64| 0.0;
-    let cases: [(&str, &dyn Fn(f64) -> f64, &dyn Fn(f64) -> f64); 3] = [
+    type Profile<'a> = &'a dyn Fn(f64) -> f64;
+    let cases: [(&str, Profile, Profile); 3] = [
         ("smooth", &zero, &zero),
         ("vertical", &broadband_profile, &zero),
         ("vert+align", &broadband_profile, &alignment),
