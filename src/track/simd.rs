@@ -2,13 +2,18 @@
 //! same Rust code compiled a second time with AVX2 enabled, chosen at run time (the FMU runs on
 //! any x86-64).
 //!
-//! The AVX2 versions are not hand-written intrinsics: each hot function has one body, marked
+//! Most AVX2 versions are not hand-written: each hot entry point (`accelerations`,
+//! `evaluate_contacts`, `rail_at`, the internal `forces`) has one body, marked
 //! `#[inline(always)]`, instantiated once in a plain function and once in a
 //! `#[target_feature(enable = "avx2")]` one, where the compiler vectorises the same loops four
 //! lanes wide instead of two. Rust never contracts a·b + c into a fused multiply–add or
 //! reassociates floating-point operations, so both versions perform the same IEEE-754
-//! operations in the same order and their results are bit-identical (tested:
-//! `avx2_and_portable_kernels_agree_bit_for_bit`).
+//! operations in the same order. Two loops that the compiler vectorised badly (it paired
+//! unrelated sums instead of lanes) have hand-written twins with the same per-lane operation
+//! order: the contact sums (`track::avx2::dot3_blocks`) and the FFT butterflies
+//! (`sine_transform::butterflies_avx2`). No FMA is used anywhere, so every result is
+//! bit-identical to the portable build (tested: `avx2_and_portable_kernels_agree_bit_for_bit`;
+//! the Zhai predictor in `integrator::zhai` follows the same scheme).
 
 /// A compiled version of the hot loops.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

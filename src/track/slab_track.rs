@@ -67,24 +67,27 @@
 //! every track DOF, `evaluate_contacts` + `set_contact_loads` for 8 wheel–rail contacts moving
 //! at 300 km/h, `accelerations`), as callgrind instruction counts, which do not move with
 //! machine load (`VTCD_BENCH_PART=default VTCD_BENCH_CONFIG=N,floor,cutoff valgrind
-//! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000):
+//! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000;
+//! the configuration's floor applies to all three field groups), on an AVX2 CPU:
 //!
 //! | N (L)         | 2 kHz only (1.5/support) | 2.5/support | 4.5/support | 3 kHz only |
 //! |---------------|--------------------------|-------------|-------------|------------|
-//! | 64 (40.3 m)   | 203 k                    | 220 k       | **288 k**   | 237 k      |
-//! | 128 (80.5 m)  | 401 k                    | 435 k       | 570 k       | 469 k      |
-//! | 256 (161 m)   | 805 k                    | 872 k       | 1209 k      | 1016 k     |
+//! | 64 (40.3 m)   | 107 k                    | 113 k       | 139 k       | 122 k      |
+//! | 128 (80.5 m)  | 201 k                    | 212 k       | 263 k       | 230 k      |
+//! | 256 (161 m)   | 392 k                    | 415 k       | 582 k       | 526 k      |
 //!
-//! (the previous code at its default N = 128, 4.5/support: 935 k, 44 µs). A fit within 12 %:
-//! ≈ 1.76 k·N + 55·(DOFs) instructions, the first term the N log N transforms, the slab seats
-//! and the per-support work, the second the per-mode work (rail forces, pad folds, the 8
-//! contacts' O(K) sums). On this machine (2-core EPYC, SSE2 code) 1 k instructions ≈ 47 ns, so
-//! the default costs ≈ 14 µs per substep (best-of wall time 15.6 µs while shared), plus a window
-//! shift (2.1 ms, O(K²)) every 6038 substeps at 300 km/h, 0.35 µs amortised. Of the default's
-//! 288 k: `accelerations` 60 % (6 complex FFTs of length N 11 %, the DST packing around them
-//! 8 %, fold/unfold 6 %, rail internal forces + pad combinations + slab seats + wheel loads
-//! 32 %, M⁻¹ 3 %), `evaluate_contacts` 27 % (mode values 5 %, the fused field sums 15 %), the
-//! Zhai update 13 %.
+//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **135 k** (the
+//! previous code at the same default with 4.5 in every field: 288 k; at N = 64 with 2 kHz only
+//! 189 k, at N = 128 and 256 with 4.5: 516 k and 1102 k, measured in the same session). Where
+//! it went: the lateral floor 3.5 (−4 k), AVX2 builds of the hot loops chosen at run time
+//! ([`super::simd`]: the rail force, pad and wheel-load loops, the fold/unfold, the Zhai
+//! predictor and M⁻¹; hand-written for the contact sums and the FFT butterflies, which the
+//! compiler does not vectorise lane-wise), and DST pre-/post-twiddle loops without per-element
+//! branches; every AVX2 result is bit-identical to the portable build (tested), which any
+//! other x86-64 runs. Of the default's 135 k: `accelerations` 66 % (the transforms with their
+//! packing ≈ 12 %, slab seats ≈ 14 %, the rest the rail forces, pad combinations, fold/unfold
+//! and wheel loads), `evaluate_contacts` 23 %, the Zhai predictor 11 %. A window shift (O(K²),
+//! about 2 ms) comes every 6038 substeps at 300 km/h.
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
