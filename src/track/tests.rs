@@ -1867,3 +1867,38 @@ fn avx2_and_portable_kernels_agree_bit_for_bit() {
         .count();
     assert_eq!(differing, 0, "{differing} of {n} accelerations differ");
 }
+
+/// The per-field mode floors are validated like `modes_per_support` (a finite value in
+/// [0, 16]) and the error names the field; a serialized parameter set without them (written
+/// before they existed) gets the defaults.
+#[test]
+fn lateral_and_torsion_floors_are_validated_and_default_when_missing() {
+    for (name, set) in [
+        (
+            "window.lateral_modes_per_support",
+            (|p: &mut TrackParams, v| p.window.lateral_modes_per_support = v)
+                as fn(&mut TrackParams, f64),
+        ),
+        ("window.torsion_modes_per_support", |p, v| {
+            p.window.torsion_modes_per_support = v
+        }),
+    ] {
+        for bad in [f64::NAN, -0.5, 17.0, f64::INFINITY] {
+            let mut p = TrackParams::default();
+            set(&mut p, bad);
+            match p.validate() {
+                Err(TrackError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+                other => panic!("{name} = {bad}: {other:?}"),
+            }
+            assert!(SlabTrack::new(&p, 0.0).is_err());
+        }
+    }
+    let json = serde_json::to_value(WindowParams::default()).unwrap();
+    let mut old = json.as_object().unwrap().clone();
+    old.remove("lateral_modes_per_support");
+    old.remove("torsion_modes_per_support");
+    let restored: WindowParams = serde_json::from_value(serde_json::Value::Object(old)).unwrap();
+    assert_eq!(restored, WindowParams::default());
+    assert_eq!(restored.lateral_modes_per_support, 3.5);
+    assert_eq!(restored.torsion_modes_per_support, 4.5);
+}
