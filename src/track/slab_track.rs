@@ -1854,15 +1854,6 @@ fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
     }
 }
 
-/// Block b (elements 4b..4b+4) of `s` as an array; zeros past the end (callers stay inside).
-#[inline(always)]
-pub(super) fn block4(s: &[f64], b: usize) -> &[f64; 4] {
-    match s.get(4 * b..4 * b + 4).map(<&[f64; 4]>::try_from) {
-        Some(Ok(block)) => block,
-        _ => &[0.0; 4],
-    }
-}
-
 /// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
 /// over a field gives its displacement, rate and slope at a point.
 #[inline(always)]
@@ -1877,13 +1868,25 @@ fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f
     let blocks = n / 4;
     let lanes = match kernel {
         Kernel::Portable => {
+            // The loop of the previous (SSE2-only) version, unchanged.
             let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-            for b in 0..blocks {
-                let (q4, d4, y4, s4) = (block4(q, b), block4(dq, b), block4(y, b), block4(dy, b));
-                for l in 0..4 {
-                    a0[l] += q4[l] * y4[l];
-                    a1[l] += d4[l] * y4[l];
-                    a2[l] += q4[l] * s4[l];
+            let rows = q
+                .chunks_exact(4)
+                .zip(dq.chunks_exact(4))
+                .zip(y.chunks_exact(4))
+                .zip(dy.chunks_exact(4));
+            for (((q4, d4), y4), s4) in rows {
+                if let (Ok(q4), Ok(d4), Ok(y4), Ok(s4)) = (
+                    <&[f64; 4]>::try_from(q4),
+                    <&[f64; 4]>::try_from(d4),
+                    <&[f64; 4]>::try_from(y4),
+                    <&[f64; 4]>::try_from(s4),
+                ) {
+                    for l in 0..4 {
+                        a0[l] += q4[l] * y4[l];
+                        a1[l] += d4[l] * y4[l];
+                        a2[l] += q4[l] * s4[l];
+                    }
                 }
             }
             [a0, a1, a2]
