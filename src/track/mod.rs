@@ -12,8 +12,10 @@
 //! diagonal mass vector); a window of fixed length moves with the vehicle by whole slab pitches
 //! ([`slab_track::SlabTrack::shift_window`]).
 
+mod avx2;
 pub mod params;
 pub mod rail;
+pub(crate) mod simd;
 pub mod sine_transform;
 pub mod slab;
 pub mod slab_track;

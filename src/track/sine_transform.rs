@@ -11,6 +11,7 @@
 //! (real and imaginary parts), so the two rails cost one FFT per field. N must be a power of two
 //! (radix-2 FFT). Nothing is allocated after [`SineTransform::new`].
 
+use super::simd::Kernel;
 use super::TrackError;
 use std::f64::consts::PI;
 
@@ -53,6 +54,8 @@ pub struct SineTransform {
     /// e^{−iπ·m/(2N)}, m = 0..N (Makhoul's quarter-wave twiddles).
     quarter: Vec<Complex>,
     work: Vec<Complex>,
+    /// Compiled version of the butterfly loop (AVX2 where the CPU has it; the same bits).
+    kernel: Kernel,
 }
 
 impl SineTransform {
@@ -91,6 +94,7 @@ impl SineTransform {
             swaps,
             quarter,
             work: vec![Complex::default(); n],
+            kernel: Kernel::detect(),
         })
     }
 
@@ -107,11 +111,13 @@ impl SineTransform {
     /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N}, unscaled).
     /// The first two stages (twiddles 1 and ∓i) are written out; the others run over contiguous
     /// per-stage twiddles, with split slices instead of indexed access.
+    #[inline(always)]
     fn fft(
         work: &mut [Complex],
         stage_twiddle: &[Complex],
         swaps: &[(usize, usize)],
         inverse: bool,
+        kernel: Kernel,
     ) {
         let n = work.len();
         for &(i, j) in swaps {
@@ -147,12 +153,11 @@ impl SineTransform {
             let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
             for block in work.chunks_exact_mut(2 * half) {
                 let (lo, hi) = block.split_at_mut(half);
-                for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(twiddle) {
-                    let w = Complex::new(w.re, sign * w.im);
-                    let t = w.mul(*b);
-                    let x = *a;
-                    *a = x.add(t);
-                    *b = x.sub(t);
+                match kernel {
+                    Kernel::Portable => butterflies(lo, hi, twiddle, sign),
+                    // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+                    #[cfg(target_arch = "x86_64")]
+                    Kernel::Avx2 => unsafe { butterflies_avx2(lo, hi, twiddle, sign) },
                 }
             }
             offset += half;
@@ -172,6 +177,7 @@ impl SineTransform {
     }
 
     /// DST-II of two real vectors: `out[k−1] = Σ_j x[j]·sin(π·k·(2j+1)/(2N))`, k = 1..N.
+    #[inline(always)]
     pub fn forward_pair(
         &mut self,
         xa: &[f64],
@@ -193,18 +199,17 @@ impl SineTransform {
                 }
             }
         }
-        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, false);
+        Self::fft(
+            &mut self.work,
+            &self.stage_twiddle,
+            &self.swaps,
+            false,
+            self.kernel,
+        );
         // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m),
         // stored at DST-II index k = N − m, i.e. out[N − 1 − m].
         let work = &self.work;
-        // conj(V_{(N−m) mod N}): V_0 for m = 0, then V_{N−1}, V_{N−2}, …
-        let mirrored = work.first().into_iter().chain(work.iter().skip(1).rev());
-        let rows = work
-            .iter()
-            .zip(mirrored)
-            .zip(&self.quarter)
-            .zip(out_a.iter_mut().rev().zip(out_b.iter_mut().rev()));
-        for (((&z, zm), &q), (oa, ob)) in rows {
+        let post = |z: Complex, zm: &Complex, q: &Complex, oa: &mut f64, ob: &mut f64| {
             let zc = zm.conj();
             // V_a = (z + zc)/2, V_b = (z − zc)/(2i); Re(q·V).
             let (sr, si) = (0.5 * (z.re + zc.re), 0.5 * (z.im + zc.im));
@@ -212,11 +217,37 @@ impl SineTransform {
             *oa = q.re * sr - q.im * si;
             // V_b = (di, −dr)
             *ob = q.re * di + q.im * dr;
+        };
+        // conj(V_{(N−m) mod N}): V_0 for m = 0, then V_{N−1}, V_{N−2}, …
+        let (out_a_front, out_a_last) = out_a.split_at_mut(n - 1);
+        let (out_b_front, out_b_last) = out_b.split_at_mut(n - 1);
+        if let (Some(z), Some(q), Some(oa), Some(ob)) = (
+            work.first(),
+            self.quarter.first(),
+            out_a_last.first_mut(),
+            out_b_last.first_mut(),
+        ) {
+            post(*z, z, q, oa, ob);
+        }
+        let tail = work.get(1..).unwrap_or(&[]);
+        let rows = tail
+            .iter()
+            .zip(tail.iter().rev())
+            .zip(self.quarter.get(1..).unwrap_or(&[]))
+            .zip(
+                out_a_front
+                    .iter_mut()
+                    .rev()
+                    .zip(out_b_front.iter_mut().rev()),
+            );
+        for (((&z, zm), q), (oa, ob)) in rows {
+            post(z, zm, q, oa, ob);
         }
         Ok(())
     }
 
     /// DST-III of two real coefficient vectors: `out[j] = Σ_{k=1..N} c[k−1]·sin(π·k·(2j+1)/(2N))`.
+    #[inline(always)]
     pub fn inverse_pair(
         &mut self,
         ca: &[f64],
@@ -229,34 +260,40 @@ impl SineTransform {
         // d_m = c_{N−m} (m = 0..N−1) are DCT-III coefficients; with X̃_0 = 2·d_0, X̃_m = d_m,
         // W_m = e^{+iπm/2N}·(X̃_m − i·X̃_{N−m}) (X̃_N = 0) and u = ½·IFFT_unscaled(W).
         // X̃_m = c[N−1−m] (reversed c), X̃_{N−m} = c[m−1] for m ≥ 1.
-        let rows = self
-            .work
-            .iter_mut()
-            .zip(&self.quarter)
-            .zip(ca.iter().rev().zip(cb.iter().rev()))
-            .enumerate();
-        for (m, ((s, q), (&xa, &xb))) in rows {
-            let (ya, yb) = if m == 0 {
-                (0.0, 0.0)
-            } else {
-                (
-                    ca.get(m - 1).copied().unwrap_or(0.0),
-                    cb.get(m - 1).copied().unwrap_or(0.0),
-                )
-            };
-            let (xa, xb) = if m == 0 {
-                (2.0 * xa, 2.0 * xb)
-            } else {
-                (xa, xb)
-            };
-            // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}.
+        // conj(q)·(x − i·y) = (q.re·x − q.im·y, −q.im·x − q.re·y) with q = e^{−iπm/2N}; then
+        // W_a + i·W_b.
+        let pre = |q: &Complex, xa: f64, xb: f64, ya: f64, yb: f64| {
             let (qr, qi) = (q.re, -q.im);
             let wa = Complex::new(qr * xa + qi * ya, qi * xa - qr * ya);
             let wb = Complex::new(qr * xb + qi * yb, qi * xb - qr * yb);
-            // W_a + i·W_b
-            *s = Complex::new(wa.re - wb.im, wa.im + wb.re);
+            Complex::new(wa.re - wb.im, wa.im + wb.re)
+        };
+        let (head, rest) = self.work.split_at_mut(1);
+        if let (Some(s), Some(q), Some(&xa), Some(&xb)) =
+            (head.first_mut(), self.quarter.first(), ca.last(), cb.last())
+        {
+            *s = pre(q, 2.0 * xa, 2.0 * xb, 0.0, 0.0);
         }
-        Self::fft(&mut self.work, &self.stage_twiddle, &self.swaps, true);
+        // m ≥ 1: X̃_m = c[N−1−m], X̃_{N−m} = c[m−1].
+        let (ca_front, cb_front) = (
+            ca.get(..n - 1).unwrap_or(&[]),
+            cb.get(..n - 1).unwrap_or(&[]),
+        );
+        let rows = rest
+            .iter_mut()
+            .zip(self.quarter.get(1..).unwrap_or(&[]))
+            .zip(ca_front.iter().rev().zip(cb_front.iter().rev()))
+            .zip(ca_front.iter().zip(cb_front));
+        for (((s, q), (&xa, &xb)), (&ya, &yb)) in rows {
+            *s = pre(q, xa, xb, ya, yb);
+        }
+        Self::fft(
+            &mut self.work,
+            &self.stage_twiddle,
+            &self.swaps,
+            true,
+            self.kernel,
+        );
         let (front, back) = self.work.split_at(n / 2);
         let outs = out_a.chunks_exact_mut(2).zip(out_b.chunks_exact_mut(2));
         for ((even, odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(outs) {
@@ -269,6 +306,73 @@ impl SineTransform {
             }
         }
         Ok(())
+    }
+}
+
+/// One radix-2 stage on a block: a ← a + w·b, b ← a − w·b with w = (w.re, sign·w.im).
+#[inline(always)]
+fn butterflies(lo: &mut [Complex], hi: &mut [Complex], twiddle: &[Complex], sign: f64) {
+    for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(twiddle) {
+        let w = Complex::new(w.re, sign * w.im);
+        let t = w.mul(*b);
+        let x = *a;
+        *a = x.add(t);
+        *b = x.sub(t);
+    }
+}
+
+/// [`butterflies`] with AVX2, two butterflies per vector: the same products, differences and
+/// sums per component in the same order (w·b as (w.re·b.re − w.im·b.im, w.re·b.im + w.im·b.re)
+/// by one addsub, sign·w.im as w.im·sign, w.re·1), so bit-identical. No raw pointer.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2")]
+fn butterflies_avx2(lo: &mut [Complex], hi: &mut [Complex], twiddle: &[Complex], sign: f64) {
+    use std::arch::x86_64::*;
+    let load = |c: &[Complex; 2]| _mm256_set_pd(c[1].im, c[1].re, c[0].im, c[0].re);
+    let store = |c: &mut [Complex; 2], v: __m256d| {
+        let low = _mm256_castpd256_pd128(v);
+        let high = _mm256_extractf128_pd::<1>(v);
+        c[0] = Complex::new(_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)));
+        c[1] = Complex::new(
+            _mm_cvtsd_f64(high),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
+        );
+    };
+    let signs = _mm256_set_pd(sign, 1.0, sign, 1.0);
+    let pairs = lo.len().min(hi.len()).min(twiddle.len()) / 2;
+    let (lo2, lo_rest) = lo.split_at_mut(2 * pairs);
+    let (hi2, hi_rest) = hi.split_at_mut(2 * pairs);
+    let (tw2, tw_rest) = twiddle.split_at(2 * pairs);
+    let rows = lo2
+        .chunks_exact_mut(2)
+        .zip(hi2.chunks_exact_mut(2))
+        .zip(tw2.chunks_exact(2))
+        .filter_map(|((a, b), w)| {
+            Some((
+                <&mut [Complex; 2]>::try_from(a).ok()?,
+                <&mut [Complex; 2]>::try_from(b).ok()?,
+                <&[Complex; 2]>::try_from(w).ok()?,
+            ))
+        });
+    for (a, b, w) in rows {
+        let (av, bv) = (load(a), load(b));
+        let wv = _mm256_mul_pd(load(w), signs);
+        let w_re = _mm256_movedup_pd(wv);
+        let w_im = _mm256_permute_pd::<0b1111>(wv);
+        let b_swapped = _mm256_permute_pd::<0b0101>(bv);
+        let t = _mm256_addsub_pd(_mm256_mul_pd(w_re, bv), _mm256_mul_pd(w_im, b_swapped));
+        store(a, _mm256_add_pd(av, t));
+        store(b, _mm256_sub_pd(av, t));
+    }
+    butterflies(lo_rest, hi_rest, tw_rest, sign);
+}
+
+/// Sets the compiled version of the butterfly loop (tests compare them).
+#[cfg(test)]
+impl SineTransform {
+    pub(crate) fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = kernel;
     }
 }
 
@@ -295,6 +399,7 @@ pub fn fold_mode(k: usize, n: usize) -> Option<(usize, f64)> {
 /// DST index i + 1 (target.len() = N): the fold pattern written as contiguous runs (modes 1..N
 /// forward, N+1..2N−1 backward, then the same with sign −1 from 2N+1, period 4N), so the loops
 /// vectorise and need no index table.
+#[inline(always)]
 pub fn fold_add(target: &mut [f64], src: &[f64]) {
     let n = target.len();
     if n == 0 {
@@ -317,6 +422,7 @@ pub fn fold_add(target: &mut [f64], src: &[f64]) {
 
 /// The transpose of [`fold_add`] with a weight per mode: `dst[k−1] += scale·weight[k−1]·sign_k·
 /// src[index_k]` for k = 1..=dst.len() (modes that vanish at the supports get nothing).
+#[inline(always)]
 pub fn unfold_add(dst: &mut [f64], src: &[f64], weight: &[f64], scale: f64) {
     let n = src.len();
     if n == 0 {

@@ -67,27 +67,31 @@
 //! every track DOF, `evaluate_contacts` + `set_contact_loads` for 8 wheel–rail contacts moving
 //! at 300 km/h, `accelerations`), as callgrind instruction counts, which do not move with
 //! machine load (`VTCD_BENCH_PART=default VTCD_BENCH_CONFIG=N,floor,cutoff valgrind
-//! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000):
+//! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000;
+//! the configuration's floor applies to all three field groups), on an AVX2 CPU:
 //!
 //! | N (L)         | 2 kHz only (1.5/support) | 2.5/support | 4.5/support | 3 kHz only |
 //! |---------------|--------------------------|-------------|-------------|------------|
-//! | 64 (40.3 m)   | 203 k                    | 220 k       | **288 k**   | 237 k      |
-//! | 128 (80.5 m)  | 401 k                    | 435 k       | 570 k       | 469 k      |
-//! | 256 (161 m)   | 805 k                    | 872 k       | 1209 k      | 1016 k     |
+//! | 64 (40.3 m)   | 107 k                    | 113 k       | 139 k       | 122 k      |
+//! | 128 (80.5 m)  | 201 k                    | 212 k       | 263 k       | 230 k      |
+//! | 256 (161 m)   | 392 k                    | 415 k       | 582 k       | 526 k      |
 //!
-//! (the previous code at its default N = 128, 4.5/support: 935 k, 44 µs). A fit within 12 %:
-//! ≈ 1.76 k·N + 55·(DOFs) instructions, the first term the N log N transforms, the slab seats
-//! and the per-support work, the second the per-mode work (rail forces, pad folds, the 8
-//! contacts' O(K) sums). On this machine (2-core EPYC, SSE2 code) 1 k instructions ≈ 47 ns, so
-//! the default costs ≈ 14 µs per substep (best-of wall time 15.6 µs while shared), plus a window
-//! shift (2.1 ms, O(K²)) every 6038 substeps at 300 km/h, 0.35 µs amortised. Of the default's
-//! 288 k: `accelerations` 60 % (6 complex FFTs of length N 11 %, the DST packing around them
-//! 8 %, fold/unfold 6 %, rail internal forces + pad combinations + slab seats + wheel loads
-//! 32 %, M⁻¹ 3 %), `evaluate_contacts` 27 % (mode values 5 %, the fused field sums 15 %), the
-//! Zhai update 13 %.
+//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **135 k** (the
+//! previous code at the same default with 4.5 in every field: 288 k; at N = 64 with 2 kHz only
+//! 189 k, at N = 128 and 256 with 4.5: 516 k and 1102 k, measured in the same session). Where
+//! it went: the lateral floor 3.5 (−4 k), AVX2 builds of the hot loops chosen at run time
+//! ([`super::simd`]: the rail force, pad and wheel-load loops, the fold/unfold, the Zhai
+//! predictor and M⁻¹; hand-written for the contact sums and the FFT butterflies, which the
+//! compiler does not vectorise lane-wise), and DST pre-/post-twiddle loops without per-element
+//! branches; every AVX2 result is bit-identical to the portable build (tested), which any
+//! other x86-64 runs. Of the default's 135 k: `accelerations` 66 % (the transforms with their
+//! packing ≈ 12 %, slab seats ≈ 14 %, the rest the rail forces, pad combinations, fold/unfold
+//! and wheel loads), `evaluate_contacts` 23 %, the Zhai predictor 11 %. A window shift (O(K²),
+//! about 2 ms) comes every 6038 substeps at 300 km/h.
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
+use super::simd::Kernel;
 use super::sine_transform::{fold_add, unfold_add, SineTransform};
 use super::slab::{PlateSpec, SlabModes};
 use super::TrackError;
@@ -293,6 +297,8 @@ pub struct SlabTrack {
     point_slope: Vec<f64>,
     /// Local position [m] whose mode values `point_sine`, `point_slope` hold (NaN: none).
     point_at: f64,
+    /// Compiled version of the hot loops (AVX2 where the CPU has it; bit-identical results).
+    kernel: Kernel,
 }
 
 impl SlabTrack {
@@ -336,10 +342,16 @@ impl SlabTrack {
             stiffness: r.torsional_stiffness,
         };
         let cutoff = w.rail_cutoff_frequency;
-        let floor = (w.modes_per_support * n as f64).ceil() as usize;
-        let kv = vertical.mode_count(length, cutoff)?.max(floor);
-        let kl = lateral.mode_count(length, cutoff)?.max(floor);
-        let kt = torsion.mode_count(length, cutoff)?.max(floor);
+        let floor = |per_support: f64| (per_support * n as f64).ceil() as usize;
+        let kv = vertical
+            .mode_count(length, cutoff)?
+            .max(floor(w.modes_per_support));
+        let kl = lateral
+            .mode_count(length, cutoff)?
+            .max(floor(w.lateral_modes_per_support));
+        let kt = torsion
+            .mode_count(length, cutoff)?
+            .max(floor(w.torsion_modes_per_support));
         let kmax = kv.max(kl).max(kt);
         let wavenumber: Vec<f64> = (1..=kmax).map(|k| k as f64 * PI / length).collect();
         let half_pad = 0.5 * f.pad_length;
@@ -471,6 +483,7 @@ impl SlabTrack {
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
+            kernel: Kernel::detect(),
         })
     }
 
@@ -546,6 +559,14 @@ impl SlabTrack {
     /// Vertical pad force on the rail at support `j` of `rail` from the last evaluation [N, + down].
     pub fn fastener_force(&self, rail: RailSide, j: usize) -> f64 {
         self.support_force[rail.index()][0]
+            .get(j)
+            .copied()
+            .unwrap_or(0.0)
+    }
+
+    /// Lateral pad force on the rail at support `j` of `rail` from the last evaluation [N, + right].
+    pub fn fastener_lateral_force(&self, rail: RailSide, j: usize) -> f64 {
+        self.support_force[rail.index()][1]
             .get(j)
             .copied()
             .unwrap_or(0.0)
@@ -713,9 +734,38 @@ impl SlabTrack {
                 expected: self.load_modes_at.len().min(out.len()),
             });
         }
+        match self.kernel {
+            Kernel::Portable => self.evaluate_contacts_body(x, v, points, out),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.evaluate_contacts_avx2(x, v, points, out) },
+        }
+    }
+
+    /// [`Self::evaluate_contacts_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn evaluate_contacts_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        points: &[(RailSide, f64)],
+        out: &mut [RailPointState],
+    ) -> Result<(), TrackError> {
+        self.evaluate_contacts_body(x, v, points, out)
+    }
+
+    #[inline(always)]
+    fn evaluate_contacts_body(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        points: &[(RailSide, f64)],
+        out: &mut [RailPointState],
+    ) -> Result<(), TrackError> {
         let kmax = self.wavenumber.len();
         for (i, (&(rail, position), o)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *o = self.rail_at(x, v, rail, position)?;
+            *o = self.rail_at_body(x, v, rail, position)?;
             let local = position - self.origin;
             if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
                 row.copy_from_slice(&self.point_sine);
@@ -730,6 +780,35 @@ impl SlabTrack {
     /// The rail's displacement, slope, roll and their rates at absolute position `position` [m] on
     /// `rail`, for track positions `x` and velocities `v`. O(K), allocation-free.
     pub fn rail_at(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        position: f64,
+    ) -> Result<RailPointState, TrackError> {
+        match self.kernel {
+            Kernel::Portable => self.rail_at_body(x, v, rail, position),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.rail_at_avx2(x, v, rail, position) },
+        }
+    }
+
+    /// [`Self::rail_at_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn rail_at_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        position: f64,
+    ) -> Result<RailPointState, TrackError> {
+        self.rail_at_body(x, v, rail, position)
+    }
+
+    #[inline(always)]
+    fn rail_at_body(
         &mut self,
         x: &[f64],
         v: &[f64],
@@ -764,11 +843,11 @@ impl SlabTrack {
         let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
         let (w, dw, sw) = {
             let (q, dq) = field(vq, kv);
-            dot3(q, dq, y, dy)
+            dot3(self.kernel, q, dq, y, dy)
         };
         let (l, dl, sl) = {
             let (q, dq) = field(lq, kl);
-            dot3(q, dq, y, dy)
+            dot3(self.kernel, q, dq, y, dy)
         };
         let (t, dt) = {
             let (q, dq) = field(tq, kt);
@@ -818,7 +897,34 @@ impl SlabTrack {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), TrackError> {
-        self.forces(x, v, a, true)?;
+        match self.kernel {
+            Kernel::Portable => self.accelerations_body(x, v, a),
+            // SAFETY: as in `forces`.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.accelerations_avx2(x, v, a) },
+        }
+    }
+
+    /// [`Self::accelerations_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn accelerations_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), TrackError> {
+        self.accelerations_body(x, v, a)
+    }
+
+    #[inline(always)]
+    fn accelerations_body(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        a: &mut [f64],
+    ) -> Result<(), TrackError> {
+        self.forces_body(x, v, a, true)?;
         for (ai, m) in a.iter_mut().zip(&self.inverse_mass) {
             *ai *= m;
         }
@@ -829,6 +935,43 @@ impl SlabTrack {
     /// written (no clearing pass): rail internal forces and slab mortar forces first, then the pad
     /// and wheel loads are added.
     fn forces(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        with_loads: bool,
+    ) -> Result<(), TrackError> {
+        match self.kernel {
+            Kernel::Portable => self.forces_body(x, v, f, with_loads),
+            // SAFETY: `Kernel::Avx2` is only set after the CPU reported AVX2; the body is safe
+            // code.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { self.forces_avx2(x, v, f, with_loads) },
+        }
+    }
+
+    /// [`Self::forces_body`] compiled with AVX2 (see the `simd` module).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn forces_avx2(
+        &mut self,
+        x: &[f64],
+        v: &[f64],
+        f: &mut [f64],
+        with_loads: bool,
+    ) -> Result<(), TrackError> {
+        self.forces_body(x, v, f, with_loads)
+    }
+
+    /// Which compiled version of the hot loops runs (tests compare them).
+    #[cfg(test)]
+    pub(crate) fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = kernel;
+        self.transform.set_kernel(kernel);
+    }
+
+    #[inline(always)]
+    fn forces_body(
         &mut self,
         x: &[f64],
         v: &[f64],
@@ -1527,6 +1670,7 @@ fn solve_in_place(g: &mut [f64], rhs: &mut [f64], m: usize) {
 
 /// The five fields of one rail's slice (q_w, p_w, q_v, p_v, r with K_v, K_v, K_l, K_l, K_t
 /// entries); empty slices where `s` is too short.
+#[inline(always)]
 fn rail_fields(s: &[f64], kv: usize, kl: usize, kt: usize) -> [&[f64]; 5] {
     let mut out: [&[f64]; 5] = [&[]; 5];
     let mut rest = s;
@@ -1539,6 +1683,7 @@ fn rail_fields(s: &[f64], kv: usize, kl: usize, kt: usize) -> [&[f64]; 5] {
 }
 
 /// [`rail_fields`] for a mutable slice.
+#[inline(always)]
 fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64]; 5] {
     let mut out: [&mut [f64]; 5] = Default::default();
     let mut rest = s;
@@ -1553,6 +1698,7 @@ fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64
 }
 
 /// `f[k] += a·y1[k] + b·y2[k]` over the common length.
+#[inline(always)]
 fn add_two(f: &mut [f64], y1: &[f64], y2: &[f64], a: f64, b: f64) {
     for ((fe, p), q) in f.iter_mut().zip(y1).zip(y2) {
         *fe += a * p + b * q;
@@ -1609,6 +1755,7 @@ fn project(
 }
 
 /// `s[start..start + count]`, or empty when out of range.
+#[inline(always)]
 fn sub(s: &[f64], start: usize, count: usize) -> &[f64] {
     s.get(start..start + count).unwrap_or(&[])
 }
@@ -1624,6 +1771,7 @@ fn sinc(z: f64) -> f64 {
 
 /// Σ a_i·b_i over the common length, with 8 independent partial sums (a single running sum would
 /// be bound by the add latency, ~4× slower).
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (a.get(..n).unwrap_or(&[]), b.get(..n).unwrap_or(&[]));
@@ -1646,6 +1794,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
 /// rounding drift stays ~1e-14.
+#[inline(always)]
 fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
     // Lanes m = 0..8 hold mode m + 1: powers of e^{iα} (7 rotations, error ~1e-16 each).
     let (s1, c1) = alpha.sin_cos();
@@ -1697,6 +1846,7 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
 }
 
 /// `dst = lanes` for a full block of 8, element by element for the last, shorter one.
+#[inline(always)]
 fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
     match <&mut [f64; 8]>::try_from(&mut *dst) {
         Ok(full) => *full = *lanes,
@@ -1706,7 +1856,8 @@ fn copy_lanes(dst: &mut [f64], lanes: &[f64; 8]) {
 
 /// (Σ q·y, Σ q̇·y, Σ q·y′) over the common length, 4 independent partial sums each: one pass
 /// over a field gives its displacement, rate and slope at a point.
-fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
+#[inline(always)]
+fn dot3(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
     let n = q.len().min(dq.len()).min(y.len()).min(dy.len());
     let (q, dq, y, dy) = (
         q.get(..n).unwrap_or(&[]),
@@ -1714,34 +1865,44 @@ fn dot3(q: &[f64], dq: &[f64], y: &[f64], dy: &[f64]) -> (f64, f64, f64) {
         y.get(..n).unwrap_or(&[]),
         dy.get(..n).unwrap_or(&[]),
     );
-    let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-    let (cq, cd, cy, cs) = (
-        q.chunks_exact(4),
-        dq.chunks_exact(4),
-        y.chunks_exact(4),
-        dy.chunks_exact(4),
-    );
-    let (rq, rd, ry, rs) = (
-        cq.remainder(),
-        cd.remainder(),
-        cy.remainder(),
-        cs.remainder(),
-    );
-    for (((q4, d4), y4), s4) in cq.zip(cd).zip(cy).zip(cs) {
-        if let (Ok(q4), Ok(d4), Ok(y4), Ok(s4)) = (
-            <&[f64; 4]>::try_from(q4),
-            <&[f64; 4]>::try_from(d4),
-            <&[f64; 4]>::try_from(y4),
-            <&[f64; 4]>::try_from(s4),
-        ) {
-            for l in 0..4 {
-                a0[l] += q4[l] * y4[l];
-                a1[l] += d4[l] * y4[l];
-                a2[l] += q4[l] * s4[l];
+    let blocks = n / 4;
+    let lanes = match kernel {
+        Kernel::Portable => {
+            // The loop of the previous (SSE2-only) version, unchanged.
+            let (mut a0, mut a1, mut a2) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+            let rows = q
+                .chunks_exact(4)
+                .zip(dq.chunks_exact(4))
+                .zip(y.chunks_exact(4))
+                .zip(dy.chunks_exact(4));
+            for (((q4, d4), y4), s4) in rows {
+                if let (Ok(q4), Ok(d4), Ok(y4), Ok(s4)) = (
+                    <&[f64; 4]>::try_from(q4),
+                    <&[f64; 4]>::try_from(d4),
+                    <&[f64; 4]>::try_from(y4),
+                    <&[f64; 4]>::try_from(s4),
+                ) {
+                    for l in 0..4 {
+                        a0[l] += q4[l] * y4[l];
+                        a1[l] += d4[l] * y4[l];
+                        a2[l] += q4[l] * s4[l];
+                    }
+                }
             }
+            [a0, a1, a2]
         }
-    }
-    let mut sums = [a0, a1, a2].map(|a| (a[0] + a[2]) + (a[1] + a[3]));
+        // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx2 => unsafe { super::avx2::dot3_blocks(q, dq, y, dy, blocks) },
+    };
+    let mut sums = lanes.map(|a| (a[0] + a[2]) + (a[1] + a[3]));
+    let from = 4 * blocks;
+    let (rq, rd, ry, rs) = (
+        q.get(from..).unwrap_or(&[]),
+        dq.get(from..).unwrap_or(&[]),
+        y.get(from..).unwrap_or(&[]),
+        dy.get(from..).unwrap_or(&[]),
+    );
     for (((qk, dk), yk), sk) in rq.iter().zip(rd).zip(ry).zip(rs) {
         sums[0] += qk * yk;
         sums[1] += dk * yk;
