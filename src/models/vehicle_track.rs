@@ -789,6 +789,13 @@ fn static_equilibrium(sys: &mut System) -> Result<[f64; STATE], ModelError> {
     Ok(x)
 }
 
+/// The error of a state that became non-finite at time `t` [s] in coordinate `i`.
+fn non_finite_state(t: f64, i: usize) -> ModelError {
+    ModelError(format!(
+        "the state became non-finite at t = {t} s (coordinate {i}): the integration is unstable; reduce integrator.dt"
+    ))
+}
+
 impl Model for VehicleTrack {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
@@ -948,14 +955,19 @@ impl Model for VehicleTrack {
                     return Err(e);
                 }
             }
-            if let Some(i) = integ.position().iter().position(|x| !x.is_finite()) {
+            // The car's coordinates every substep; the track's (thousands of modal
+            // coordinates) once per communication step below: a non-finite track coordinate
+            // reaches every rail point, so the car's contacts carry it within one substep.
+            let car = integ.position().get(..STATE).unwrap_or(&[]);
+            if let Some(i) = car.iter().position(|x| !x.is_finite()) {
                 sys.maxwell = MaxwellUpdate::Hold;
-                return Err(ModelError(format!(
-                    "the state became non-finite at t = {t} s (coordinate {i}): the integration is unstable; reduce integrator.dt"
-                )));
+                return Err(non_finite_state(t, i));
             }
         }
         sys.maxwell = MaxwellUpdate::Hold;
+        if let Some(i) = integ.position().iter().position(|x| !x.is_finite()) {
+            return Err(non_finite_state(time + step, i));
+        }
         self.time = time + step;
         self.write_outputs(vars)
     }

@@ -192,6 +192,10 @@ pub struct PlateSpec {
     pub cutoff_hz: f64,
 }
 
+/// Most trial functions in each direction of a slab [-] (the family stops there even if the
+/// cut-off would take more).
+pub const MAX_TRIAL_FUNCTIONS: usize = 40;
+
 impl SlabModes {
     /// Ritz plate modes with frequency on the foundation ≤ cut-off, with their values at the
     /// seats `seat_x` [m from the slab's rear end] on the rails at `rail_y` [m from the centre line].
@@ -203,7 +207,7 @@ impl SlabModes {
         // (Ritz convergence margin), at least the two rigid ones.
         let family = |span: f64| -> Vec<BeamFunction> {
             let mut f = vec![BeamFunction::new(0), BeamFunction::new(1)];
-            for index in 2..40 {
+            for index in 2..MAX_TRIAL_FUNCTIONS {
                 let b = BeamFunction::new(index);
                 let omega2 = (b.lambda() / span).powi(4) * wave_speed * wave_speed + foundation;
                 if omega2.sqrt() > 2.0 * omega_cut {
@@ -314,6 +318,37 @@ impl SlabModes {
             }
         }
         sum
+    }
+
+    /// Σ_i `coordinates[i]`·shape(i, ξ, η): the field of the kept modes at one point, with each
+    /// trial function evaluated once (not once per mode as [`Self::shape`] would) and the sums
+    /// in the same order, so the result is bit-identical to summing [`Self::shape`].
+    /// Allocation-free (the families hold at most [`MAX_TRIAL_FUNCTIONS`] functions).
+    pub fn field_at(&self, coordinates: &[f64], xi: f64, eta: f64) -> f64 {
+        let mut vx = [0.0; MAX_TRIAL_FUNCTIONS];
+        let mut vy = [0.0; MAX_TRIAL_FUNCTIONS];
+        for (v, f) in vx.iter_mut().zip(&self.along) {
+            *v = f.eval(xi).0;
+        }
+        for (v, f) in vy.iter_mut().zip(&self.across) {
+            *v = f.eval(eta).0;
+        }
+        let (nx, ny) = (self.along.len(), self.across.len());
+        let n = nx * ny;
+        let mut field = 0.0;
+        for (mode, q) in coordinates.iter().enumerate() {
+            let Some(c) = self.coefficients.get(mode * n..(mode + 1) * n) else {
+                break;
+            };
+            let mut sum = 0.0;
+            for (row, x) in c.chunks_exact(ny.max(1)).zip(&vx[..nx]) {
+                for (cm, y) in row.iter().zip(&vy[..ny]) {
+                    sum += cm * x * y;
+                }
+            }
+            field += q * sum;
+        }
+        field
     }
 
     /// Number of trial functions along and across the slab.

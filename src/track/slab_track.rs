@@ -880,12 +880,8 @@ impl SlabTrack {
         }
         let base = self.slab_offset(s);
         let eta = 0.5 + y / self.params.slab.width;
-        let mut sum = 0.0;
-        for i in 0..self.counts.slab {
-            sum +=
-                x.get(base + i).copied().unwrap_or(0.0) * self.slab_modes.shape(i, along / l, eta);
-        }
-        Ok(sum)
+        let coordinates = x.get(base..base + self.counts.slab).unwrap_or(&[]);
+        Ok(self.slab_modes.field_at(coordinates, along / l, eta))
     }
 
     /// Zhai-block accelerations A = M⁻¹·F(X, V) at time `_t` [s] with the stored contact loads

@@ -259,6 +259,40 @@ fn slab_plate_modes_contain_the_free_free_beam_modes() {
     );
 }
 
+/// Second method: the slab field at a point by `SlabModes::field_at` (trial functions evaluated
+/// once) equals the sum of the coordinates times `SlabModes::shape` mode by mode, bit for bit,
+/// at points over the whole slab (the default CRTS slab and its cut-off).
+#[test]
+fn slab_field_at_a_point_is_the_sum_of_the_mode_shapes() {
+    let s = SlabParams::default();
+    let spec = PlateSpec {
+        length: s.length,
+        width: s.width,
+        bending_stiffness: s.bending_stiffness(),
+        poisson_ratio: s.poisson_ratio,
+        mass_per_area: s.density * s.thickness,
+        foundation_modulus: 1e8,
+        cutoff_hz: s.cutoff_frequency,
+    };
+    let modes = SlabModes::new(&spec, &[1.0], &[0.0]).unwrap();
+    assert!(modes.count > 3, "{} modes", modes.count);
+    let q: Vec<f64> = (0..modes.count)
+        .map(|i| ((i as f64 + 1.0) * 0.37).sin() * 1e-4)
+        .collect();
+    for (xi, eta) in [(0.0, 0.5), (0.13, 0.2), (0.5, 0.8), (0.91, 0.0), (1.0, 1.0)] {
+        let mut want = 0.0;
+        for (i, qi) in q.iter().enumerate() {
+            want += qi * modes.shape(i, xi, eta);
+        }
+        let got = modes.field_at(&q, xi, eta);
+        assert_eq!(
+            got.to_bits(),
+            want.to_bits(),
+            "at ({xi}, {eta}): {got} vs {want}"
+        );
+    }
+}
+
 /// Frequency [Hz] of a free vibration of one DOF from its upward zero crossings.
 fn measured_frequency(series: &[f64], dt: f64) -> f64 {
     let mut crossings = Vec::new();
