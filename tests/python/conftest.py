@@ -155,3 +155,17 @@ def run(s, u: Unpacked, t0: float, steps: int, h: float) -> np.ndarray:
         t += h
         rows.append(s.getReal(vrs))
     return np.array(rows)
+
+
+def run_from_serialized(u: Unpacked, logger, data: bytes, t0: float, steps: int, h: float) -> np.ndarray:
+    """Deserialize the FMU state `data` into a fresh instance of `u` (instantiated only), set it,
+    and continue as `run` does from `t0`; the instance is freed afterwards."""
+    fresh = u.slave("fresh")
+    fresh.instantiate(callbacks=logger.callbacks)
+    try:
+        restored = fresh.deSerializeFMUstate(data)
+        fresh.setFMUstate(restored)
+        fresh.freeFMUstate(restored)
+        return run(fresh, u, t0, steps, h)
+    finally:
+        fresh.freeInstance()

@@ -12,7 +12,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import PARAMETERS_JSON, CapturingLogger, Unpacked, outputs, run
+from conftest import PARAMETERS_JSON, CapturingLogger, Unpacked, outputs, run, run_from_serialized
 
 GRAVITY = 9.81  # m/s^2, the value of src/models/gear_bearing.rs GRAVITY
 SPEED_300_KMH = 300.0 / 3.6  # m/s
@@ -80,16 +80,7 @@ def test_serialized_state_continues_bit_identically_in_a_fresh_instance(gear_bea
     first = run(s, gear_bearing, 0.05, 30, 1e-3)
     s.freeInstance()
 
-    fresh = gear_bearing.slave("fresh")
-    fresh.instantiate(callbacks=logger.callbacks)
-    try:
-        restored = fresh.deSerializeFMUstate(data)
-        fresh.setFMUstate(restored)
-        fresh.freeFMUstate(restored)
-        again = run(fresh, gear_bearing, 0.05, 30, 1e-3)
-    finally:
-        print(logger.errors())
-        fresh.freeInstance()
+    again = run_from_serialized(gear_bearing, logger, data, 0.05, 30, 1e-3)
     assert np.array_equal(first, again)
 
 

@@ -9,7 +9,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Unpacked, outputs, run
+from conftest import Unpacked, outputs, run, run_from_serialized
 
 SPEED_350_KMH = 350.0 / 3.6  # m/s
 SPECTRUM = 2  # irregularity.source = spectrum (IrregularitySource enumeration of the XML)
@@ -91,15 +91,7 @@ def test_fmu_state_restore_continues_bit_identically_across_a_window_shift(vehic
     s.freeInstance()
     assert np.array_equal(first, again)
 
-    fresh = vehicle_track.slave("fresh")
-    fresh.instantiate(callbacks=logger.callbacks)
-    try:
-        restored = fresh.deSerializeFMUstate(data)
-        fresh.setFMUstate(restored)
-        fresh.freeFMUstate(restored)
-        third = run(fresh, vehicle_track, 0.02, 20, 1e-3)
-    finally:
-        fresh.freeInstance()
+    third = run_from_serialized(vehicle_track, logger, data, 0.02, 20, 1e-3)
     assert logger.errors() == []
     assert np.array_equal(first, third)
 

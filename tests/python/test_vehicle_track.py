@@ -13,7 +13,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import CapturingLogger, Unpacked, outputs, run
+from conftest import CapturingLogger, Unpacked, outputs, run, run_from_serialized
 
 SPEED_300_KMH = 300.0 / 3.6  # m/s
 TORQUE = 2000.0  # N m per motor: a moderate traction torque (max in the XML is 2e4)
@@ -103,15 +103,7 @@ def test_serialized_state_continues_bit_identically_in_a_fresh_instance(vehicle_
     first = run(s, vehicle_track, 0.02, 20, 1e-3)
     s.freeInstance()
 
-    fresh = vehicle_track.slave("fresh")
-    fresh.instantiate(callbacks=logger.callbacks)
-    try:
-        restored = fresh.deSerializeFMUstate(data)
-        fresh.setFMUstate(restored)
-        fresh.freeFMUstate(restored)
-        again = run(fresh, vehicle_track, 0.02, 20, 1e-3)
-    finally:
-        fresh.freeInstance()
+    again = run_from_serialized(vehicle_track, logger, data, 0.02, 20, 1e-3)
     assert logger.errors() == []
     assert np.array_equal(first, again)
 
