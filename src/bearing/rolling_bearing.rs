@@ -824,7 +824,7 @@ fn single_row_chunk(
     let mut any = false;
     for i in 0..LANES {
         overlap[i] = (input.along * cos[i] + input.across * sin[i]) + input.offset;
-        contact[i] = (overlap[i] > 0.0) & weight.map_or(true, |w| w[i] > 0.0);
+        contact[i] = (overlap[i] > 0.0) & weight.is_none_or(|w| w[i] > 0.0);
         any |= contact[i];
     }
     if !any {
@@ -911,7 +911,7 @@ fn four_point_chunk(
     let axial_size = input.axial_overlap.abs();
     for i in 0..LANES {
         radial[i] = (input.along * cos[i] + input.across * sin[i]) + input.offset;
-        real[i] = weight.map_or(true, |w| w[i] > 0.0);
+        real[i] = weight.is_none_or(|w| w[i] > 0.0);
         any |= (radial[i] + axial_size > 0.0) & real[i];
     }
     if !any {

@@ -407,14 +407,14 @@ impl SlabTrack {
         let total = slab_start + slab_count * slab_dofs;
         let mut mass = Vec::with_capacity(total);
         for _rail in 0..2 {
-            mass.extend(std::iter::repeat(vertical.mass_per_length).take(kv));
-            mass.extend(std::iter::repeat(vertical.rotary_inertia).take(kv));
-            mass.extend(std::iter::repeat(lateral.mass_per_length).take(kl));
-            mass.extend(std::iter::repeat(lateral.rotary_inertia).take(kl));
-            mass.extend(std::iter::repeat(torsion.rotary_inertia).take(kt));
+            mass.extend(std::iter::repeat_n(vertical.mass_per_length, kv));
+            mass.extend(std::iter::repeat_n(vertical.rotary_inertia, kv));
+            mass.extend(std::iter::repeat_n(lateral.mass_per_length, kl));
+            mass.extend(std::iter::repeat_n(lateral.rotary_inertia, kl));
+            mass.extend(std::iter::repeat_n(torsion.rotary_inertia, kt));
         }
         for _slab in 0..slab_count {
-            mass.extend(std::iter::repeat(slab_mass).take(slab_modes.count));
+            mass.extend(std::iter::repeat_n(slab_mass, slab_modes.count));
             mass.push(slab_mass);
             mass.push(slab_yaw_inertia);
         }
