@@ -33,7 +33,7 @@ use crate::integrator::{SecondOrderSystem, ZhaiIntegrator, ZhaiParams};
 use crate::mechanics::{BodyMotion, SpringDamper, Wrench};
 use crate::models::excitation::{excitations_from_vars, ExcitationVrs, IrregularitySource};
 use crate::models::statics::{solve_static, NewtonSettings};
-use crate::models::stepping::{substep_time, substeps};
+use crate::models::stepping::{ensure_finite, substep_time, substeps};
 use crate::models::wheelset::{
     wheelset_forces, ConstantConicityContact, WheelReport, WheelsetState,
 };
@@ -915,11 +915,7 @@ impl Model for GearBearing {
             integ
                 .step(sys, t, dt)
                 .map_err(|e| ModelError(e.to_string()))?;
-            if let Some(i) = integ.position().iter().position(|x| !x.is_finite()) {
-                return Err(ModelError(format!(
-                    "the state became non-finite at t = {t} s (DOF {i}): the integration is unstable; reduce integrator.dt"
-                )));
-            }
+            ensure_finite(integ.position(), 0, t)?;
         }
         // The last substep evaluated the forces at the state it ended in (n ≥ 1 substeps).
         self.write_outputs(vars, true)

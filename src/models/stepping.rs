@@ -6,6 +6,8 @@
 //! never exceeds Δt (the stability limit is kept). A ratio h/Δt within 1e-9 of an integer
 //! counts as that integer, so that h = 100·Δt in floating point gives 100 substeps, not 101.
 
+use crate::fmi::model::ModelError;
+
 /// Number of substeps and their length for a communication step `step` and integrator step `dt`.
 pub fn substeps(step: f64, dt: f64) -> (u64, f64) {
     let ratio = step / dt;
@@ -30,6 +32,18 @@ pub fn substep_time(t0: f64, step: f64, k: u64, n: u64) -> f64 {
     }
 }
 
+/// Fails if a coordinate of `positions` is not finite: the error names the time `t` [s] and
+/// the coordinate's index in the model's state (`first`, the index of `positions[0]`).
+pub fn ensure_finite(positions: &[f64], first: usize, t: f64) -> Result<(), ModelError> {
+    match positions.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(ModelError(format!(
+            "the state became non-finite at t = {t} s (coordinate {}): the integration is unstable; reduce integrator.dt",
+            first + i
+        ))),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -43,5 +57,14 @@ mod tests {
         assert!((h - 0.75e-5).abs() < 1e-20);
         assert_eq!(substeps(1e-7, 1e-5), (1, 1e-7));
         assert_eq!(substep_time(0.3, 0.1, 4, 4), 0.3 + 0.1);
+    }
+
+    #[test]
+    fn a_non_finite_coordinate_is_named_with_its_state_index() {
+        assert!(ensure_finite(&[0.0, 1.0], 0, 0.5).is_ok());
+        let e = ensure_finite(&[0.0, f64::NAN], 91, 0.25)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("t = 0.25 s (coordinate 92)"), "{e}");
     }
 }

@@ -101,7 +101,7 @@ use crate::generated::vehicle_track::{vr, DESCRIPTION};
 use crate::integrator::{ZhaiIntegrator, ZhaiParams};
 use crate::models::excitation::{excitations_from_vars, ExcitationVrs};
 use crate::models::statics::{solve_static, NewtonSettings};
-use crate::models::stepping::{substep_time, substeps};
+use crate::models::stepping::{ensure_finite, substep_time, substeps};
 use crate::models::wheelset::{
     ConstantConicityContact, ContactModel, ProfileContact, WheelRailContact,
 };
@@ -789,13 +789,6 @@ fn static_equilibrium(sys: &mut System) -> Result<[f64; STATE], ModelError> {
     Ok(x)
 }
 
-/// The error of a state that became non-finite at time `t` [s] in coordinate `i`.
-fn non_finite_state(t: f64, i: usize) -> ModelError {
-    ModelError(format!(
-        "the state became non-finite at t = {t} s (coordinate {i}): the integration is unstable; reduce integrator.dt"
-    ))
-}
-
 impl Model for VehicleTrack {
     fn description() -> &'static ModelDescription {
         &DESCRIPTION
@@ -959,15 +952,17 @@ impl Model for VehicleTrack {
             // coordinates) once per communication step below: a non-finite track coordinate
             // reaches every rail point, so the car's contacts carry it within one substep.
             let car = integ.position().get(..STATE).unwrap_or(&[]);
-            if let Some(i) = car.iter().position(|x| !x.is_finite()) {
+            if let Err(e) = ensure_finite(car, 0, t) {
                 sys.maxwell = MaxwellUpdate::Hold;
-                return Err(non_finite_state(t, i));
+                return Err(e);
             }
         }
         sys.maxwell = MaxwellUpdate::Hold;
-        if let Some(i) = integ.position().iter().position(|x| !x.is_finite()) {
-            return Err(non_finite_state(time + step, i));
-        }
+        ensure_finite(
+            integ.position().get(STATE..).unwrap_or(&[]),
+            STATE,
+            time + step,
+        )?;
         self.time = time + step;
         self.write_outputs(vars)
     }

@@ -982,6 +982,20 @@ struct WheelRun {
     shifts: Vec<usize>,
 }
 
+/// What users look at in a [`WheelRun`] after `settle` steps: RMS and peak of the contact
+/// force's fluctuation about its mean [N], RMS rail displacement under the wheel [m] and the
+/// largest pad force [N].
+fn wheel_run_statistics(r: &WheelRun, settle: usize) -> [f64; 4] {
+    let tail = &r.force[settle..];
+    let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+    let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
+    let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+    let w = &r.rail[settle..];
+    let w_rms = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
+    let fast = r.fastener[settle..].iter().fold(0.0f64, |m, x| m.max(*x));
+    [rms, peak, w_rms, fast]
+}
+
 /// [`wheel_run`] on a vertical irregularity `profile(x)` [m, + down = a dip] of the rail under
 /// the wheel (the contact compression is z_wheel − w_rail − profile), for a wheel `lead` [m]
 /// ahead of the car centre that the window follows (the window shifts when the car centre is
@@ -1508,13 +1522,7 @@ fn convergence_of_what_users_look_at() {
     let steps = 20_000;
     let settle = 6000;
     let stats = |r: &WheelRun| {
-        let tail = &r.force[settle..];
-        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
-        let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
-        let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
-        let w = &r.rail[settle..];
-        let w_rms = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
-        let fast = r.fastener[settle..].iter().fold(0.0f64, |m, x| m.max(*x));
+        let [rms, peak, w_rms, fast] = wheel_run_statistics(r, settle);
         [rms, peak, w_rms * 1e6, fast]
     };
     let lead: f64 = std::env::var("VTCD_STUDY_LEAD")
@@ -1583,16 +1591,7 @@ fn convergence_of_what_users_look_at() {
 fn a_forty_metre_window_is_long_enough_for_the_outer_wheelsets() {
     let steps = 14_000;
     let settle = 6000;
-    let stats = |r: &WheelRun| {
-        let tail = &r.force[settle..];
-        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
-        let rms = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
-        let peak = tail.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
-        let w = &r.rail[settle..];
-        let w_rms = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
-        let fast = r.fastener[settle..].iter().fold(0.0f64, |m, x| m.max(*x));
-        [rms, peak, w_rms, fast]
-    };
+    let stats = |r: &WheelRun| wheel_run_statistics(r, settle);
     let default_n = TrackParams::default().window.support_count;
     assert_eq!(default_n, 64);
     for lead in [10.0, -10.0] {
