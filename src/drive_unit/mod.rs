@@ -50,7 +50,7 @@
 
 use crate::bearing::{BearingGeometry, BearingLoad, CageRotation, RingDeflection, RollingBearing};
 use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce};
-use crate::mechanics::{BodyMotion, SpringDamper, Wrench};
+use crate::mechanics::{sin_cos_lanes, BodyMotion, SpringDamper, Wrench};
 use serde::{Deserialize, Serialize};
 
 /// Number of degrees of freedom of one drive unit.
@@ -412,19 +412,19 @@ impl DriveUnit {
         let lc = p.c_bracket_offset_x;
         let hang_in_frame = self.bracket_in_frame();
         let (ufc, vfc) = frame.point(hang_in_frame);
-        let (uhc, vhc) = housing.point(self.bracket_on_housing());
+        let (uhc, vhc) = housing.point_on_x(lc);
         let o = self.bracket_offset;
         let ufc = [ufc[0] - o[0], ufc[1] - o[1], ufc[2] - o[2]];
         let fc = p.c_bracket.force_on_b(ufc, vfc, uhc, vhc);
         report.bracket_stretch = [ufc[0] - uhc[0], ufc[1] - uhc[1], ufc[2] - uhc[2]];
         let mut housing_wrench = Wrench::default();
-        housing_wrench.add_at([lc, 0.0, 0.0], fc);
+        housing_wrench.add_at_x(lc, fc);
         out.frame.add_at(hang_in_frame, [-fc[0], -fc[1], -fc[2]]);
 
         // Gear mesh: gear on the axle at the gear plane.
         match self.mesh_model {
             MeshModel::Full => {
-                let (ug, vg) = axle.point([0.0, p.gear_lateral_offset, 0.0]);
+                let (ug, vg) = axle.point_on_y(p.gear_lateral_offset);
                 let gear_state = GearBodyState {
                     position: ug,
                     velocity: vg,
@@ -442,8 +442,8 @@ impl DriveUnit {
                     f[PINION + i] += mesh.force_on_pinion[i];
                 }
                 f[PINION + 3] += mesh.torque_on_pinion;
-                out.axle.add_at(
-                    [0.0, p.gear_lateral_offset, 0.0],
+                out.axle.add_at_y(
+                    p.gear_lateral_offset,
                     [
                         -mesh.force_on_pinion[0],
                         -mesh.force_on_pinion[1],
@@ -472,53 +472,67 @@ impl DriveUnit {
             }
         }
 
+        // Cage angles of bearings 1, 3, 4, 5 in one four-lane sin_cos; bearing 2 shares
+        // bearing 1's rotation when its cage angle is the same number (equal γ and θ_0).
+        let cages = [
+            self.bearings[0].cage_angle(axle_rotation, -bh),
+            self.bearings[1].cage_angle(axle_rotation, -bh),
+            self.bearings[2].cage_angle(theta_p, bh),
+            self.bearings[3].cage_angle(theta_p, bh),
+            self.bearings[4].cage_angle(theta_p, bh),
+        ];
+        let (sin, cos) = sin_cos_lanes([cages[0], cages[2], cages[3], cages[4]]);
+        let lane_rotation = |lane: usize, k: usize| CageRotation {
+            angle: cages[k],
+            sin: sin[lane],
+            cos: cos[lane],
+        };
+        let first = lane_rotation(0, 0);
+        let rotations = [
+            first,
+            shared_rotation(cages[1], &first),
+            lane_rotation(1, 2),
+            lane_rotation(2, 3),
+            lane_rotation(3, 4),
+        ];
+        report.cage_angles = cages;
         // Bearings 1, 2: axle (inner ring) in the housing (outer ring).
-        let mut rotation = CageRotation::new(f64::NAN);
-        for k in 0..2 {
+        for (k, rotation) in rotations.iter().enumerate().take(2) {
             let d = p.axle_bearing_lateral_offsets[k];
-            let (ua, _) = axle.point([0.0, d, 0.0]);
-            let (us, _) = housing.point([0.0, d - p.gear_lateral_offset, 0.0]);
+            let (ua, _) = axle.point_on_y(d);
+            let (us, _) = housing.point_on_y(d - p.gear_lateral_offset);
             let defl = RingDeflection {
                 dx: ua[0] - us[0],
                 dy: ua[1] - us[1],
                 dz: ua[2] - us[2],
             };
-            let cage = self.bearings[k].cage_angle(axle_rotation, -bh);
-            rotation = shared_rotation(cage, &rotation);
-            let load = self.bearings[k].evaluate_rotated(&defl, &rotation);
-            report.cage_angles[k] = cage;
+            let load = self.bearings[k].evaluate_rotated(&defl, rotation);
             // r = (0, d, 0) gives r × F no Y component: the spin slot keeps the gear torque.
-            out.axle.add_at([0.0, d, 0.0], load.force);
-            housing_wrench.add_at(
-                [0.0, d - p.gear_lateral_offset, 0.0],
+            out.axle.add_at_y(d, load.force);
+            housing_wrench.add_at_y(
+                d - p.gear_lateral_offset,
                 [-load.force[0], -load.force[1], -load.force[2]],
             );
             report.bearings[k] = load;
             report.deflections[k] = defl;
         }
         // Bearings 3, 4, 5: pinion (inner ring) in the housing seat ahead of the axle.
-        let (seat, _) = housing.point([a, 0.0, 0.0]);
+        let (seat, _) = housing.point_on_x(a);
         let defl = RingDeflection {
             dx: pin[0] - seat[0],
             dy: pin[1] - seat[1],
             dz: pin[2] - seat[2],
         };
-        for k in 2..5 {
-            let cage = self.bearings[k].cage_angle(theta_p, bh);
+        for (k, rotation) in rotations.iter().enumerate().skip(2) {
             let load = if k == 3 && self.identical_pinion_rollers {
                 report.bearings[2]
             } else {
-                rotation = shared_rotation(cage, &rotation);
-                self.bearings[k].evaluate_rotated(&defl, &rotation)
+                self.bearings[k].evaluate_rotated(&defl, rotation)
             };
-            report.cage_angles[k] = cage;
             for i in 0..3 {
                 f[PINION + i] += load.force[i];
             }
-            housing_wrench.add_at(
-                [a, 0.0, 0.0],
-                [-load.force[0], -load.force[1], -load.force[2]],
-            );
+            housing_wrench.add_at_x(a, [-load.force[0], -load.force[1], -load.force[2]]);
             report.bearings[k] = load;
             report.deflections[k] = defl;
         }

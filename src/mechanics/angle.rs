@@ -80,6 +80,61 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !in_fast_range {
         return x.sin_cos();
     }
+    sin_cos_fast(x)
+}
+
+/// Angles per call of [`sin_cos_lanes`]: four f64 fill one AVX2 register.
+pub const ANGLE_LANES: usize = 4;
+
+/// [`sin_cos`] of four angles at once [rad]: ([sin xᵢ], [cos xᵢ]), lane i bit-identical to
+/// `sin_cos(x[i])` (the same IEEE-754 operations in the same order, lane by lane; Rust neither
+/// fuses a·b + c nor reassociates). The reduction and kernels run on all four lanes branch-free
+/// (AVX2 when the CPU has it, chosen at run time; the same code for the baseline CPU
+/// otherwise); a lane outside the fast range (|x| > [`FAST_RANGE`], NaN, ∞) is then redone
+/// with `f64::sin_cos`, as the scalar function does. The drive unit's four cage angles take
+/// one call instead of four.
+#[inline]
+pub fn sin_cos_lanes(x: [f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+    #[cfg(target_arch = "x86_64")]
+    let (mut sin, mut cos) = if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU reported AVX2; the body is safe code.
+        unsafe { sin_cos_lanes_avx2(&x) }
+    } else {
+        sin_cos_lanes_fast(&x)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let (mut sin, mut cos) = sin_cos_lanes_fast(&x);
+    for ((xi, s), c) in x.iter().zip(&mut sin).zip(&mut cos) {
+        // NaN is outside too.
+        if xi.abs() > FAST_RANGE || xi.is_nan() {
+            (*s, *c) = xi.sin_cos();
+        }
+    }
+    (sin, cos)
+}
+
+/// [`sin_cos_lanes_fast`] compiled with AVX2 (bit-identical: no FMA is enabled or written).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn sin_cos_lanes_avx2(x: &[f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+    sin_cos_lanes_fast(x)
+}
+
+/// The fast-range path of [`sin_cos`] on every lane (lanes outside the range give garbage, which
+/// the caller replaces); written lane-wise so that it vectorizes.
+#[inline(always)]
+fn sin_cos_lanes_fast(x: &[f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+    let mut sin = [0.0; ANGLE_LANES];
+    let mut cos = [0.0; ANGLE_LANES];
+    for i in 0..ANGLE_LANES {
+        (sin[i], cos[i]) = sin_cos_fast(x[i]);
+    }
+    (sin, cos)
+}
+
+/// (sin x, cos x) for |x| ≤ [`FAST_RANGE`] (module docs), branch-free.
+#[inline(always)]
+fn sin_cos_fast(x: f64) -> (f64, f64) {
     let rounded = x * std::f64::consts::FRAC_2_PI + ROUNDING_MAGIC;
     let n = rounded - ROUNDING_MAGIC;
     // Exact: n·P₁ has ≤ 53 bits and x is within a factor 2 of it (or n = 0).
@@ -155,6 +210,62 @@ mod tests {
             assert!(s.is_nan() && c.is_nan(), "{x}");
         }
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    /// Oracle: the scalar [`sin_cos`] (tested against glibc above). Every lane of
+    /// [`sin_cos_lanes`], on both compiled paths, is bit-identical to it: cage-angle-like and
+    /// log-uniform angles of both signs, quadrant boundaries, and lanes outside the fast range
+    /// (1e9, ∞, NaN) mixed with fast ones.
+    #[test]
+    fn four_lanes_are_bit_identical_to_the_scalar_function() {
+        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut uniform = move || {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let specials = [
+            1.0e9,
+            f64::INFINITY,
+            f64::NAN,
+            -FAST_RANGE,
+            FAST_RANGE,
+            0.0,
+            -0.0,
+        ];
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        for k in 0..200_000 {
+            let mut x = [0.0; ANGLE_LANES];
+            for (i, xi) in x.iter_mut().enumerate() {
+                let magnitude = match (k + i) % 3 {
+                    0 => 10f64.powf(-8.0 + 16.0 * uniform()),
+                    1 => 1e4 * uniform(),
+                    _ => (k / 3) as f64 * std::f64::consts::FRAC_PI_4,
+                };
+                *xi = if uniform() < 0.5 {
+                    -magnitude
+                } else {
+                    magnitude
+                };
+            }
+            if k % 97 == 0 {
+                x[k % ANGLE_LANES] = specials[(k / 97) % specials.len()];
+            }
+            let (sin, cos) = sin_cos_lanes(x);
+            let (fast_sin, fast_cos) = sin_cos_lanes_fast(&x);
+            for i in 0..ANGLE_LANES {
+                let (s, c) = sin_cos(x[i]);
+                assert!(same(sin[i], s) && same(cos[i], c), "x = {:e}", x[i]);
+                if x[i].abs() <= FAST_RANGE {
+                    assert!(
+                        same(fast_sin[i], s) && same(fast_cos[i], c),
+                        "x = {:e}",
+                        x[i]
+                    );
+                }
+            }
+        }
     }
 
     /// Oracle: sin² + cos² = 1 (Pythagoras), which a rotation needs to stay a rotation: within

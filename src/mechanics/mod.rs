@@ -8,7 +8,7 @@
 //! r × F to the rotations (the transpose of the same map, so elastic elements stay conservative).
 
 mod angle;
-pub use angle::sin_cos;
+pub use angle::{sin_cos, sin_cos_lanes, ANGLE_LANES};
 
 /// Index of X in a 6-vector of body coordinates.
 pub const X: usize = 0;
@@ -67,6 +67,40 @@ impl BodyMotion {
     }
 }
 
+impl BodyMotion {
+    /// [`Self::point`] for an offset (x, 0, 0) on the body's X axis [m], without the products
+    /// by the zero entries: the same numbers as `point([x, 0.0, 0.0])` (a·0 is ±0 and adding ±0
+    /// changes no nonzero value), except possibly the sign of a zero result.
+    #[inline]
+    pub fn point_on_x(&self, x: f64) -> ([f64; 3], [f64; 3]) {
+        let (t, w, v, dw) = (
+            self.translation,
+            self.rotation,
+            self.velocity,
+            self.rotation_rate,
+        );
+        (
+            [t[0], t[1] + w[2] * x, t[2] - w[1] * x],
+            [v[0], v[1] + dw[2] * x, v[2] - dw[1] * x],
+        )
+    }
+
+    /// [`Self::point`] for an offset (0, y, 0) on the body's Y axis [m], as [`Self::point_on_x`].
+    #[inline]
+    pub fn point_on_y(&self, y: f64) -> ([f64; 3], [f64; 3]) {
+        let (t, w, v, dw) = (
+            self.translation,
+            self.rotation,
+            self.velocity,
+            self.rotation_rate,
+        );
+        (
+            [t[0] - w[2] * y, t[1], t[2] + w[0] * y],
+            [v[0] - dw[2] * y, v[1], v[2] + dw[0] * y],
+        )
+    }
+}
+
 /// Generalized forces on one rigid body: [F_x, F_y, F_z] [N] and [M_x, M_y, M_z] [N·m].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Wrench {
@@ -83,6 +117,28 @@ impl Wrench {
             self.force[i] += f[i];
             self.moment[i] += m[i];
         }
+    }
+
+    /// [`Self::add_at`] for an offset (x, 0, 0) [m]: r × F = (0, −x·F_z, x·F_y), the same numbers
+    /// (but the sign of a zero) without the products by zero.
+    #[inline]
+    pub fn add_at_x(&mut self, x: f64, f: [f64; 3]) {
+        for (total, fi) in self.force.iter_mut().zip(f) {
+            *total += fi;
+        }
+        self.moment[1] -= x * f[2];
+        self.moment[2] += x * f[1];
+    }
+
+    /// [`Self::add_at`] for an offset (0, y, 0) [m]: r × F = (y·F_z, 0, −y·F_x); the Y moment is
+    /// left as it is (a spin slot stays untouched).
+    #[inline]
+    pub fn add_at_y(&mut self, y: f64, f: [f64; 3]) {
+        for (total, fi) in self.force.iter_mut().zip(f) {
+            *total += fi;
+        }
+        self.moment[0] += y * f[2];
+        self.moment[2] -= y * f[0];
     }
 
     /// Adds a pure moment [N·m].
@@ -177,6 +233,35 @@ mod tests {
                 (work_point - gk * h).abs() < 1e-9 * (1.0 + gk.abs()) * h,
                 "dof {k}"
             );
+        }
+    }
+
+    /// Oracle: the general [`BodyMotion::point`] and [`Wrench::add_at`] (tested by virtual work
+    /// above). The axis versions give the same numbers, bit for bit, for offsets on X and Y.
+    #[test]
+    fn axis_offsets_match_the_general_maps() {
+        let body = BodyMotion {
+            translation: [0.12, -0.034, 0.56],
+            rotation: [1.3e-3, -2.7e-3, 4.1e-4],
+            velocity: [83.3, -0.02, 0.013],
+            rotation_rate: [0.31, -97.0, -0.044],
+        };
+        let f = [1.2e3, -3.4e4, 5.6e4];
+        for d in [0.33, -0.57, 1e-3, 2.5] {
+            assert_eq!(body.point_on_x(d), body.point([d, 0.0, 0.0]));
+            assert_eq!(body.point_on_y(d), body.point([0.0, d, 0.0]));
+            let start = Wrench {
+                force: [1.0, 2.0, 3.0],
+                moment: [4.0, 5.0, 6.0],
+            };
+            let (mut general, mut axis) = (start, start);
+            general.add_at([d, 0.0, 0.0], f);
+            axis.add_at_x(d, f);
+            assert_eq!(axis, general);
+            let (mut general, mut axis) = (start, start);
+            general.add_at([0.0, d, 0.0], f);
+            axis.add_at_y(d, f);
+            assert_eq!(axis, general);
         }
     }
 

@@ -221,17 +221,17 @@ impl System {
         for side in [-1.0, 1.0] {
             let bp = side * p.primary_lateral_semi_span;
             let (uf, vf) = frame.point([0.0, bp, h]);
-            let (uw, vw) = axle.point([0.0, bp, 0.0]);
+            let (uw, vw) = axle.point_on_y(bp);
             let fw = p.primary_per_axlebox.force_on_b(uf, vf, uw, vw);
             if self.track_energy {
                 elastic += p.primary_per_axlebox.energy(sub(uf, uw));
             }
-            axle_wrench.add_at([0.0, bp, 0.0], fw);
+            axle_wrench.add_at_y(bp, fw);
             frame_wrench.add_at([0.0, bp, h], [-fw[0], -fw[1], -fw[2]]);
             let bs = side * p.secondary_lateral_semi_span;
             let seat = [0.0, bs, -p.secondary_height_above_frame];
             let (us, vs) = frame.point(seat);
-            let (uc, vc) = carbody.point([0.0, bs, 0.0]);
+            let (uc, vc) = carbody.point_on_y(bs);
             let fs = p.secondary_per_side.force_on_b(uc, vc, us, vs);
             if self.track_energy {
                 elastic += p.secondary_per_side.energy(sub(uc, us));
@@ -243,7 +243,8 @@ impl System {
         let rod = p
             .traction_rod
             .force_on_b([0.0; 3], [0.0; 3], frame.translation, frame.velocity);
-        frame_wrench.add_at([0.0, 0.0, 0.0], [rod[0], 0.0, 0.0]);
+        // At the frame's reference point: a pure force.
+        frame_wrench.force[0] += rod[0];
         if self.track_energy {
             elastic += p.traction_rod.energy([frame.translation[0], 0.0, 0.0]);
         }
