@@ -49,7 +49,7 @@
 //!   along X, Y, Z); mesh.force, the DTE and the stiffness are reported as in the full model.
 
 use crate::bearing::{BearingGeometry, BearingLoad, CageRotation, RingDeflection, RollingBearing};
-use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce};
+use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce, PinionPosition};
 use crate::mechanics::{sin_cos_lanes, BodyMotion, SpringDamper, Wrench};
 use serde::{Deserialize, Serialize};
 
@@ -231,6 +231,16 @@ impl DriveUnit {
         params
             .motor_suspension
             .validate("drive_unit.motor_suspension")?;
+        // The unit places the pinion seat, the motor and the pitch point ahead of the axle; a
+        // rearward pinion would need all of them mirrored, which is not built: refuse it rather
+        // than mix a rearward mesh with a forward housing.
+        if params.gear.pinion_position != PinionPosition::Forward {
+            return Err(format!(
+                "parameter 'drive_unit.gear.pinion_position' = {:?} is not supported by the drive \
+                 unit: expected forward (pinion and motor ahead of the axle, +X)",
+                params.gear.pinion_position
+            ));
+        }
         let mesh = HelicalGearMesh::new(&params.gear, params.pinion_inertia, axle_spin_inertia)
             .map_err(|e| e.to_string())?;
         let mut bearings = Vec::with_capacity(5);
@@ -617,6 +627,23 @@ mod tests {
     /// the axle and the frame, with the housing and pinion displaced by up to 60 µm. Run for
     /// the built-in GearBearing parameters (bearing 4 is smaller than 3: no reuse) and for a
     /// copy with bearing 4 set equal to bearing 3 (reuse).
+    /// A rearward pinion is refused with a message naming the parameter (the unit's geometry
+    /// is built for a forward one only).
+    #[test]
+    fn a_rearward_pinion_is_an_error_naming_the_parameter() {
+        let mut params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "defaults")
+            .unwrap()
+            .drive_unit;
+        params.gear.pinion_position = PinionPosition::Rearward;
+        let error = DriveUnit::new(&params, [0.0; 3], 100.0).unwrap_err();
+        assert!(
+            error.contains("drive_unit.gear.pinion_position") && error.contains("Rearward"),
+            "{error}"
+        );
+        params.gear.pinion_position = PinionPosition::Forward;
+        assert!(DriveUnit::new(&params, [0.0; 3], 100.0).is_ok());
+    }
+
     #[test]
     fn shared_cage_rotations_and_reused_bearing_are_exact() {
         let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
