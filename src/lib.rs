@@ -16,6 +16,8 @@ pub mod integrator;
 pub mod irregularity;
 pub mod mechanics;
 pub mod models;
+#[cfg(test)]
+mod test_rng;
 pub mod track;
 pub mod traction;
 pub mod wheel_rail;

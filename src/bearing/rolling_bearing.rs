@@ -996,13 +996,7 @@ mod unit_tests {
     /// roundings of the sum and one of the root, each ≤ ½ ulp, against hypot's < 1 ulp.
     #[test]
     fn radial_magnitude_matches_hypot() {
-        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x2545_F491_4F6C_DD1D);
         let mut worst: f64 = 0.0;
         for _ in 0..200_000 {
             let x = 10f64.powf(-12.0 + 19.0 * uniform()) * if uniform() < 0.5 { -1.0 } else { 1.0 };
@@ -1026,13 +1020,7 @@ mod unit_tests {
     /// the overlap became U·cos φ + W·sin φ + c), printed.
     #[test]
     fn cage_frame_sums_match_direct_element_loads() {
-        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x9E37_79B9_7F4A_7C15);
         let mut worst: f64 = 0.0;
         let mut contacts = vec![ElementContact::default(); 400];
         for geometry in crate::bearing::default_drive_unit_bearings() {
@@ -1084,13 +1072,7 @@ mod unit_tests {
             println!("no AVX2/FMA on this CPU: only the portable loops exist");
             return;
         }
-        let mut state: u64 = 0x1234_5678_9ABC_DEF1;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x1234_5678_9ABC_DEF1);
         let mut compared = 0;
         for geometry in crate::bearing::default_drive_unit_bearings() {
             let bearing = RollingBearing::new(&geometry).unwrap();

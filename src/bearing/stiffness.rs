@@ -317,14 +317,7 @@ mod unit_tests {
     /// (0, subnormal, huge, ∞, NaN) against exp(ln x/9), the former implementation, exactly.
     #[test]
     fn ninth_root_matches_two_cube_roots() {
-        // xorshift64*: a fixed, dependency-free pseudo-random sequence.
-        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x9E37_79B9_7F4A_7C15);
         let mut worst: f64 = 0.0;
         for (count, low, high) in [(400_000, -300.0, 300.0), (100_000, -12.0, -2.0)] {
             for _ in 0..count {
@@ -396,13 +389,7 @@ mod lane_root_tests {
     /// 1.4 ulp the tolerance is 6.7e-16 (3 ulp of 2.2e-16). Measured worst 4.4e-16, printed.
     #[test]
     fn lane_ninth_root_matches_two_cube_roots() {
-        let mut state: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x2545_F491_4F6C_DD1D);
         let mut worst: f64 = 0.0;
         let mut check = |x: f64| {
             let error = (ninth_root_lane(x) / x.cbrt().cbrt() - 1.0).abs();

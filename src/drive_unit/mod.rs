@@ -657,13 +657,7 @@ mod tests {
     }
 
     fn check_against_direct_evaluation(unit: &DriveUnit) {
-        let mut state: u64 = 0x0DDB_1A5E_5BAD_5EED;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x0DDB_1A5E_5BAD_5EED);
         let mut out = DriveUnitForces::default();
         let mut report = DriveUnitReport::default();
         for _ in 0..2000 {
@@ -904,13 +898,7 @@ mod tests {
                 r[0] * f[1] - r[1] * f[0],
             ]
         };
-        let mut state: u64 = 0x5EED_0F1A_7E2A_1234;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x5EED_0F1A_7E2A_1234);
         let gravity = unit.gravity();
         let mut out = DriveUnitForces::default();
         let mut report = DriveUnitReport::default();

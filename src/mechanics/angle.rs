@@ -170,13 +170,7 @@ mod tests {
     /// std result exactly.
     #[test]
     fn matches_std_sin_cos() {
-        let mut state: u64 = 0x5DEE_CE66_D1CE_4E5B;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x5DEE_CE66_D1CE_4E5B);
         let mut worst: f64 = 0.0;
         let mut check = |x: f64| {
             let (s, c) = sin_cos(x);
@@ -218,13 +212,7 @@ mod tests {
     /// (1e9, ∞, NaN) mixed with fast ones.
     #[test]
     fn four_lanes_are_bit_identical_to_the_scalar_function() {
-        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut uniform = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_rng::uniform(0x9E37_79B9_7F4A_7C15);
         let specials = [
             1.0e9,
             f64::INFINITY,
