@@ -273,6 +273,8 @@ _SWEEP_STATS = (
         ("mesh.force_z", "rms"),
         ("mesh.force_z", "peak"),
         ("mesh.force_y", "peak"),
+        ("mesh.force_x", "rms"),
+        ("mesh.force_y", "rms"),
         ("mesh.force", "peak"),
         ("mesh.dte", "mean"),
         ("mesh.dte", "std"),
@@ -340,9 +342,17 @@ def _sweep_findings(cfg, v, smooth, irregular) -> list[dict]:
         r = sweep_value(smooth, f"bearing{k}.force_radial")
         add(f"RMS bearing {k} radial falls with speed", f"{r[0] / 1e3:.2f} → {r[-1] / 1e3:.2f} kN", r[-1] < r[0])
     b1r, b2r = sweep_value(smooth, "bearing1.force_radial"), sweep_value(smooth, "bearing2.force_radial")
+    # An opposed tapered pair with end play (no preload): under the mesh's axial force bearing 1 takes
+    # all of it and bearing 2's cone lifts off its cup, so bearing 2 carries nothing; MODEL.md gives
+    # clearances of 10-30 µm, and railway gear units set their tapered rollers to a small end play
+    # (Takahashi, Suzuki, Nagatomo, JAMDSM 14(4) 2020, doi:10.1299/jamdsm.2020jamdsm0051).
+    unloaded = b2r < 1e-6 * b1r
+    loaded = ~unloaded
+    b1_b2 = f"ratio b1/b2 {np.min(b1r[loaded] / b2r[loaded]):.2f}–{np.max(b1r[loaded] / b2r[loaded]):.2f}" if loaded.any() else ""
     add(
         "bearing 1 RMS radial above bearing 2 at every speed",
-        f"ratio b1/b2 {np.nanmin(b1r / b2r):.2f}–{np.nanmax(b1r / b2r):.2f}",
+        f"{b1_b2}{'; ' if b1_b2 and unloaded.any() else ''}"
+        + (f"bearing 2 unloaded at {int(unloaded.sum())} of {len(v)} speeds" if unloaded.any() else ""),
         np.all(b1r > b2r),
     )
     b1a, b2a = sweep_value(smooth, "bearing1.force_axial"), sweep_value(smooth, "bearing2.force_axial")
@@ -351,9 +361,11 @@ def _sweep_findings(cfg, v, smooth, irregular) -> list[dict]:
         f"axial/radial {np.nanmin(b1a / b1r):.2f}–{np.nanmax(b1a / b1r):.2f}",
         np.all(b1a > b1r),
     )
+    b2_text = f"axial/radial {np.min(b2a[loaded] / b2r[loaded]):.2f}–{np.max(b2a[loaded] / b2r[loaded]):.2f}" if loaded.any() else "—"
     add(
         "bearing 2 axial RMS below its radial",
-        f"axial/radial {np.nanmin(b2a / b2r):.2f}–{np.nanmax(b2a / b2r):.2f}",
+        f"{b2_text}; bearing 2 unloaded at {int(unloaded.sum())} of {len(v)} speeds (end play of the opposed "
+        "tapered pair: bearing 1 takes the axial mesh force and bearing 2 lifts off)",
         np.all(b2a < b2r),
     )
     b3, b4, b5 = (sweep_value(smooth, f"bearing{k}.force_radial") for k in (3, 4, 5))
@@ -363,9 +375,19 @@ def _sweep_findings(cfg, v, smooth, irregular) -> list[dict]:
         np.all((b5 > b3) & (b5 > b4)),
     )
     b5a = sweep_value(smooth, "bearing5.force_axial")
+    # Bearing 5 carries the whole axial mesh force F_m·sin β_b and shares the radial F_m·cos β_b with bearings
+    # 3 and 4 (all three on the pinion centre, MODEL.md §2): axial > radial needs bearing 5's share of the
+    # radial load below tan β_b, while radial above bearings 3 and 4 needs a share above 1/3.
+    tan_beta_b = sweep_value(smooth, "mesh.force_y") / np.hypot(
+        sweep_value(smooth, "mesh.force_x"), sweep_value(smooth, "mesh.force_z")
+    )
+    share = b5 / (b3 + b4 + b5)
     add(
         "bearing 5 axial RMS above its radial",
-        f"axial/radial {np.nanmin(b5a / b5):.2f}–{np.nanmax(b5a / b5):.2f}",
+        f"axial/radial {np.nanmin(b5a / b5):.2f}–{np.nanmax(b5a / b5):.2f}; bearing 5's share of the pinion's "
+        f"radial load {100 * np.nanmin(share):.1f}–{100 * np.nanmax(share):.1f} %, above the tan β_b = "
+        f"{100 * np.nanmean(tan_beta_b):.1f} % this needs (and a share above 33.3 % is what puts bearing 5 above "
+        "bearings 3 and 4: the seed's two findings leave a window of under one percentage point)",
         np.all(b5a > b5),
     )
     dte = sweep_value(smooth, "mesh.dte", "mean")
