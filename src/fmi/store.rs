@@ -52,6 +52,31 @@ pub struct VariableStore {
     #[serde(skip, default = "empty_description")]
     description: Option<&'static ModelDescription>,
     values: Vec<Value>,
+    /// Position in `values` of every value reference ([`NO_VARIABLE`] where the model has none):
+    /// an O(1) lookup for the per-step reads and writes instead of a binary search (a model writes
+    /// a few hundred outputs per fmi2DoStep). Derived from the description, never serialized.
+    #[serde(skip)]
+    index: Vec<u32>,
+}
+
+/// Entry of `VariableStore::index` for a value reference no variable has.
+const NO_VARIABLE: u32 = u32::MAX;
+
+/// The position of every value reference in the description's variable table.
+fn index_by_value_reference(description: &ModelDescription) -> Vec<u32> {
+    let largest = description
+        .variables
+        .iter()
+        .map(|v| v.value_reference)
+        .max()
+        .unwrap_or(0);
+    let mut index = vec![NO_VARIABLE; largest as usize + 1];
+    for (i, v) in description.variables.iter().enumerate() {
+        if let Some(slot) = index.get_mut(v.value_reference as usize) {
+            *slot = i as u32;
+        }
+    }
+    index
 }
 
 fn empty_description() -> Option<&'static ModelDescription> {
@@ -64,6 +89,7 @@ impl VariableStore {
         VariableStore {
             description: Some(description),
             values: description.variables.iter().map(Value::initial).collect(),
+            index: index_by_value_reference(description),
         }
     }
 
@@ -86,6 +112,7 @@ impl VariableStore {
             }
         }
         self.description = Some(description);
+        self.index = index_by_value_reference(description);
         Ok(())
     }
 
@@ -97,13 +124,16 @@ impl VariableStore {
 
     fn slot(&self, vr: u32) -> Result<(usize, &'static Variable), StoreError> {
         let d = self.description()?;
-        let i = d.index_of(vr).ok_or_else(|| {
+        let found = self
+            .index
+            .get(vr as usize)
+            .and_then(|&i| d.variables.get(i as usize).map(|v| (i as usize, v)));
+        found.ok_or_else(|| {
             StoreError(format!(
                 "model {} has no variable with value reference {vr}",
                 d.model_identifier
             ))
-        })?;
-        Ok((i, &d.variables[i]))
+        })
     }
 
     /// The variable with value reference `vr`.
@@ -197,5 +227,55 @@ impl VariableStore {
             .unwrap_or(&[])
             .iter()
             .zip(self.values.iter())
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::generated::{gear_bearing, vehicle_track};
+
+    /// Oracle: the description's own binary search (`ModelDescription::index_of`), a second
+    /// method. Every value reference of both models finds its variable through the store's direct
+    /// table, at the same position; references no variable has (0, the gaps between them, one
+    /// past the largest, u32::MAX) are errors naming the reference; a store that went through
+    /// serialization finds them again once re-attached.
+    #[test]
+    fn direct_lookup_matches_the_binary_search() {
+        for description in [&gear_bearing::DESCRIPTION, &vehicle_track::DESCRIPTION] {
+            let store = VariableStore::new(description);
+            let mut largest = 0;
+            for var in description.variables {
+                let (i, found) = store.slot(var.value_reference).unwrap();
+                assert_eq!(Some(i), description.index_of(var.value_reference));
+                assert_eq!(found.name, var.name);
+                largest = largest.max(var.value_reference);
+            }
+            let unused = (0..=largest + 1)
+                .chain([u32::MAX])
+                .filter(|&vr| description.index_of(vr).is_none());
+            let mut count = 0;
+            for vr in unused {
+                let message = store.slot(vr).unwrap_err().to_string();
+                assert!(
+                    message.contains(&format!("value reference {vr}")),
+                    "{message}"
+                );
+                count += 1;
+            }
+            assert!(count >= 2, "{}", description.model_identifier);
+
+            let text = serde_json::to_string(&store).unwrap();
+            let mut restored: VariableStore = serde_json::from_str(&text).unwrap();
+            assert!(restored.slot(largest).is_err(), "no table before attach");
+            restored.attach(description).unwrap();
+            for var in description.variables {
+                assert_eq!(
+                    restored.slot(var.value_reference).unwrap().0,
+                    store.slot(var.value_reference).unwrap().0
+                );
+            }
+        }
     }
 }
