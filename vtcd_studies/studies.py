@@ -416,8 +416,19 @@ def _sweep_findings(cfg, v, smooth, irregular) -> list[dict]:
                 for k in BEARINGS:
                     s0 = sweep_value(smooth, f"bearing{k}.element_force_max", "peak")[i]
                     s1 = sweep_value(irregular[comp], f"bearing{k}.element_force_max", "peak")[i]
-                    pct = 100 * (s1 / s0 - 1) if s0 > 0 else float("nan")
-                    f.append(_percentage(f"peak element force bearing {k}, {speed:g} km/h ({comp})", pct, seed_inc[k]))
+                    claim = f"peak element force bearing {k}, {speed:g} km/h ({comp})"
+                    if s0 > 0:
+                        f.append(_percentage(claim, 100 * (s1 / s0 - 1), seed_inc[k]))
+                    else:
+                        # No increment over an unloaded bearing (bearing 2 under traction: see above).
+                        f.append(
+                            {
+                                "claim": claim,
+                                "vtcd": f"unloaded on smooth track; {s1 / 1e3:.2f} kN on irregular track "
+                                f"(seed +{seed_inc[k]:.1f} %)",
+                                "agrees": False,
+                            }
+                        )
     return f
 
 
