@@ -151,8 +151,8 @@ struct SingleRowSums {
     total_cos: __m256d,
     total_sin: __m256d,
     max_force: __m256d,
-    /// Loaded elements per lane (small integers in f64, as the portable loop counts them).
-    loaded: __m256d,
+    /// Loaded elements (the portable loop's per-lane f64 counts summed: the same integer).
+    loaded: u32,
 }
 
 /// [`super::rolling_bearing::single_row_lanes`]'s chunk on AVX2 (`weight` only for the last).
@@ -194,7 +194,7 @@ fn single_row_chunk(
     sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
     sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
     sums.max_force = _mm256_max_pd(force, sums.max_force);
-    sums.loaded = _mm256_add_pd(sums.loaded, _mm256_and_pd(contact, splat(1.0)));
+    sums.loaded += _mm256_movemask_pd(contact).count_ones();
 }
 
 /// [`super::rolling_bearing::single_row_lanes`] on AVX2.
@@ -206,7 +206,7 @@ pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         total_cos: zero,
         total_sin: zero,
         max_force: zero,
-        loaded: zero,
+        loaded: 0,
     };
     let (full, tail) = lanes.split();
     for chunk in full {
@@ -220,7 +220,7 @@ pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         total_cos: sum(sums.total_cos),
         total_sin: sum(sums.total_sin),
         max_force: largest(sums.max_force),
-        loaded: sum(sums.loaded) as usize,
+        loaded: sums.loaded as usize,
         ..LaneTotals::default()
     }
 }
