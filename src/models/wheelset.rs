@@ -161,8 +161,13 @@ pub trait ContactModel {
     /// forces and creep coefficients. Allocation-free.
     fn wheel_patches(&self, side: Side, state: &WheelsetState)
         -> [ContactPatch; PATCHES_PER_WHEEL];
-    /// Creepages of one patch.
-    fn creepages(&self, contact: &WheelContact, kinematics: &WheelsetKinematics) -> Creepages;
+    /// Creepages of one patch; `angle` is (sin δ, cos δ) of its contact angle.
+    fn creepages(
+        &self,
+        contact: &WheelContact,
+        angle: (f64, f64),
+        kinematics: &WheelsetKinematics,
+    ) -> Creepages;
 }
 
 /// The constant-conicity placeholder contact: straight cones on knife-edge rails
@@ -274,9 +279,14 @@ impl ContactModel for ConstantConicityContact {
     }
 
     #[inline]
-    fn creepages(&self, contact: &WheelContact, kinematics: &WheelsetKinematics) -> Creepages {
+    fn creepages(
+        &self,
+        contact: &WheelContact,
+        angle: (f64, f64),
+        kinematics: &WheelsetKinematics,
+    ) -> Creepages {
         self.geometry
-            .creepages(contact, kinematics, MINIMUM_ROLLING_SPEED)
+            .creepages_at(contact, angle, kinematics, MINIMUM_ROLLING_SPEED)
     }
 }
 
@@ -366,8 +376,10 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
                 continue;
             }
             let r = c.rolling_radius;
+            // sin δ, cos δ once per loaded patch, for the creepages and the load resolution.
+            let angle = c.contact_angle.sin_cos();
             let creep = if with_creep && normal > 0.0 {
-                let creepages = contact_model.creepages(c, &state.kinematics);
+                let creepages = contact_model.creepages(c, angle, &state.kinematics);
                 shen_hedrick_elkins(
                     &linear_creep_forces(&patch.creep, &creepages),
                     normal,
@@ -376,7 +388,7 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
             } else {
                 CreepForces::default()
             };
-            let load = c.load_on_wheel(normal, &creep);
+            let load = c.load_on_wheel_at(normal, &creep, angle);
             let force = [load.force[0], load.force[1] + c.flange_force, load.force[2]];
             // The contact point sits r below the centre at the wheel's lateral offset.
             let at = [0.0, c.lateral_offset, r];
@@ -399,6 +411,9 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
 /// within the 0.5° first row of the Hertz m/n table, b/a > 0.0017); a flatter (conformal or
 /// concave-on-convex) point is treated as this ratio. Concerns the flange root only.
 const MINIMUM_CURVATURE_RATIO: f64 = 1e-4;
+
+/// One table row: per side (left, right) the main and the second point.
+type PointRow = [[PointData; PATCHES_PER_WHEEL]; 2];
 
 /// Precomputed data of one contact point of one table row.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -461,7 +476,7 @@ pub struct ProfileContact {
     /// Row spacing [m].
     step: f64,
     /// Rows: per side (left, right) the main and the second point.
-    rows: Vec<[[PointData; PATCHES_PER_WHEEL]; 2]>,
+    rows: Vec<PointRow>,
     /// r₀ [m].
     nominal_rolling_radius: f64,
     /// Equivalent conicity of the table at 3 mm [-], for information.
@@ -566,21 +581,30 @@ impl ProfileContact {
 
     /// Main and second point of wheel `side` at relative lateral displacement y [m]; linear
     /// between rows, clamped to the range. No allocation.
-    #[inline]
     fn points(&self, side: Side, lateral_displacement: f64) -> [PointData; PATCHES_PER_WHEEL] {
-        let Some(last) = self.rows.len().checked_sub(1) else {
-            return [PointData::default(); PATCHES_PER_WHEEL];
-        };
+        let i = side_index(side);
+        match self.bracket(lateral_displacement) {
+            Some((a, b, t)) => [a[i][0].lerp(&b[i][0], t), a[i][1].lerp(&b[i][1], t)],
+            None => [PointData::default(); PATCHES_PER_WHEEL],
+        }
+    }
+
+    /// The two rows around relative lateral displacement y [m] and the fraction t ∈ [0, 1]
+    /// between them (clamped to the range; NaN reads the first row; a one-row table gives that
+    /// row twice). None for an empty table. The position is ≥ 0 after the clamp, so the cast
+    /// truncates exactly as `floor` would.
+    #[inline]
+    fn bracket(&self, lateral_displacement: f64) -> Option<(&PointRow, &PointRow, f64)> {
+        let last = self.rows.len().checked_sub(1)?;
         let position = ((lateral_displacement - self.first_lateral_displacement) / self.step)
             .clamp(0.0, last as f64);
         let position = if position.is_nan() { 0.0 } else { position };
-        let lower = (position.floor() as usize).min(last.saturating_sub(1));
+        let lower = (position as usize).min(last.saturating_sub(1));
         let t = position - lower as f64;
-        let i = side_index(side);
-        match (self.rows.get(lower), self.rows.get(lower + 1)) {
-            (Some(a), Some(b)) => [a[i][0].lerp(&b[i][0], t), a[i][1].lerp(&b[i][1], t)],
-            (Some(a), None) => a[i],
-            _ => [PointData::default(); PATCHES_PER_WHEEL],
+        let a = self.rows.get(lower)?;
+        match self.rows.get(lower + 1) {
+            Some(b) => Some((a, b, t)),
+            None => Some((a, a, 0.0)),
         }
     }
 }
@@ -604,26 +628,43 @@ impl ContactModel for ProfileContact {
             .copied()
             .unwrap_or(0.0);
         let rail_vertical = state.rail_vertical.get(rail).copied().unwrap_or(0.0);
-        let points = self.points(side, k.lateral_displacement - rail_lateral);
-        points.map(|p| {
-            let compression = state.vertical_displacement + p.lateral_offset * state.roll
-                - p.contact_height
+        let Some((row_a, row_b, t)) = self.bracket(k.lateral_displacement - rail_lateral) else {
+            return [ContactPatch::open(side); PATCHES_PER_WHEEL];
+        };
+        let mix = |a: f64, b: f64| a + t * (b - a);
+        let (Some(row_a), Some(row_b)) = (row_a.get(rail), row_b.get(rail)) else {
+            return [ContactPatch::open(side); PATCHES_PER_WHEEL];
+        };
+        std::array::from_fn(|i| {
+            let (Some(pa), Some(pb)) = (row_a.get(i), row_b.get(i)) else {
+                return ContactPatch::open(side);
+            };
+            // The gap first (the second point is open nearly always); the rest of the row only
+            // for a loaded point. Same interpolation and formulas as `PointData::lerp`.
+            let lateral_offset = mix(pa.lateral_offset, pb.lateral_offset);
+            let compression = state.vertical_displacement + lateral_offset * state.roll
+                - mix(pa.contact_height, pb.contact_height)
                 - rail_vertical;
-            let approach = compression * p.cos_angle;
-            let c_delta = p.hertz[2];
+            let approach = compression * mix(pa.cos_angle, pb.cos_angle);
+            let c_delta = mix(pa.hertz[2], pb.hertz[2]);
+            let rolling_radius = mix(pa.rolling_radius, pb.rolling_radius);
+            let contact_angle = mix(pa.contact_angle, pb.contact_angle);
             let (normal_force, creep) = if approach > 0.0 && c_delta > 0.0 {
                 let cube_root = (approach / c_delta).sqrt();
                 let load = cube_root * cube_root * cube_root;
-                let (a, b) = (p.hertz[0] * cube_root, p.hertz[1] * cube_root);
+                let (a, b) = (
+                    mix(pa.hertz[0], pb.hertz[0]) * cube_root,
+                    mix(pa.hertz[1], pb.hertz[1]) * cube_root,
+                );
                 let ab = a * b;
                 let ab_root = ab.sqrt();
                 (
                     load,
                     CreepCoefficients {
-                        longitudinal: ab * p.kalker[0],
-                        lateral: ab * p.kalker[1],
-                        lateral_spin: ab * ab_root * p.kalker[2],
-                        spin: ab * ab * p.kalker[3],
+                        longitudinal: ab * mix(pa.kalker[0], pb.kalker[0]),
+                        lateral: ab * mix(pa.kalker[1], pb.kalker[1]),
+                        lateral_spin: ab * ab_root * mix(pa.kalker[2], pb.kalker[2]),
+                        spin: ab * ab * mix(pa.kalker[3], pb.kalker[3]),
                     },
                 )
             } else {
@@ -632,9 +673,9 @@ impl ContactModel for ProfileContact {
             ContactPatch {
                 geometry: WheelContact {
                     side,
-                    rolling_radius: p.rolling_radius,
-                    contact_angle: p.contact_angle,
-                    lateral_offset: p.lateral_offset,
+                    rolling_radius,
+                    contact_angle,
+                    lateral_offset,
                     flange_force: 0.0,
                 },
                 compression,
@@ -649,7 +690,12 @@ impl ContactModel for ProfileContact {
     /// Ẏ_rail)·cos δ/V (the lateral slip projected on the contact plane), φ = (ψ̇·cos δ +
     /// side·β̇·sin δ)/V, V floored at the minimum rolling speed.
     #[inline]
-    fn creepages(&self, contact: &WheelContact, state: &WheelsetKinematics) -> Creepages {
+    fn creepages(
+        &self,
+        contact: &WheelContact,
+        (sin_delta, cos_delta): (f64, f64),
+        state: &WheelsetKinematics,
+    ) -> Creepages {
         let sign = contact.side.sign();
         let speed = state
             .forward_speed
@@ -662,7 +708,6 @@ impl ContactModel for ProfileContact {
             .get(side_index(contact.side))
             .copied()
             .unwrap_or(0.0);
-        let (sin_delta, cos_delta) = contact.contact_angle.sin_cos();
         let longitudinal = state.forward_speed + state.longitudinal_velocity + state.spin_rate * r
             - contact.lateral_offset * state.yaw_rate;
         let lateral = (state.lateral_velocity - r * state.roll_rate
@@ -718,10 +763,15 @@ impl ContactModel for WheelRailContact {
     }
 
     #[inline]
-    fn creepages(&self, contact: &WheelContact, kinematics: &WheelsetKinematics) -> Creepages {
+    fn creepages(
+        &self,
+        contact: &WheelContact,
+        angle: (f64, f64),
+        kinematics: &WheelsetKinematics,
+    ) -> Creepages {
         match self {
-            WheelRailContact::Profile(p) => p.creepages(contact, kinematics),
-            WheelRailContact::ConstantConicity(c) => c.creepages(contact, kinematics),
+            WheelRailContact::Profile(p) => p.creepages(contact, angle, kinematics),
+            WheelRailContact::ConstantConicity(c) => c.creepages(contact, angle, kinematics),
         }
     }
 }

@@ -400,7 +400,16 @@ pub fn shen_hedrick_elkins(
     if limit.is_nan() || limit <= 0.0 {
         return CreepForces::default();
     }
-    let resultant = linear.longitudinal.hypot(linear.lateral);
+    // √(F_x² + F_y²) (about 4× cheaper than `hypot`, within an ulp or so of it); `hypot`
+    // only where the squares overflow (|F| > 1e154 N, a state far past any physical one) or
+    // an input is NaN or infinite, so those cases keep hypot's result.
+    let (x, y) = (linear.longitudinal, linear.lateral);
+    let squares = x * x + y * y;
+    let resultant = if squares < f64::INFINITY {
+        squares.sqrt()
+    } else {
+        x.hypot(y)
+    };
     let ratio = shen_hedrick_elkins_ratio(resultant / limit);
     CreepForces {
         longitudinal: ratio * linear.longitudinal,

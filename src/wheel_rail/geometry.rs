@@ -211,6 +211,19 @@ impl ConstantConicityGeometry {
         state: &WheelsetKinematics,
         minimum_rolling_speed: f64,
     ) -> Creepages {
+        let angle = contact.contact_angle.sin_cos();
+        self.creepages_at(contact, angle, state, minimum_rolling_speed)
+    }
+
+    /// [`Self::creepages`] with (sin δ, cos δ) of the contact angle already at hand.
+    #[inline]
+    pub fn creepages_at(
+        &self,
+        contact: &WheelContact,
+        (sin_delta, cos_delta): (f64, f64),
+        state: &WheelsetKinematics,
+        minimum_rolling_speed: f64,
+    ) -> Creepages {
         let sign = contact.side.sign();
         let rail_index = match contact.side {
             Side::Left => 0,
@@ -232,7 +245,6 @@ impl ConstantConicityGeometry {
         let lateral = state.lateral_velocity - r * state.roll_rate
             + r * state.spin_rate * state.yaw
             - rail_velocity;
-        let (sin_delta, cos_delta) = contact.contact_angle.sin_cos();
         let spin = state.yaw_rate * cos_delta + sign * state.spin_rate * sin_delta;
         Creepages {
             longitudinal: longitudinal / speed,
@@ -270,8 +282,21 @@ impl WheelContact {
     /// (contact frame) into the track frame. The flange force is not included.
     #[inline]
     pub fn load_on_wheel(&self, normal_force: f64, creep: &CreepForces) -> ContactLoad {
-        let n = self.normal();
-        let y = self.lateral_axis();
+        self.load_on_wheel_at(normal_force, creep, self.contact_angle.sin_cos())
+    }
+
+    /// [`Self::load_on_wheel`] with (sin δ, cos δ) of the contact angle already at hand (the
+    /// same values as `contact_angle.sin_cos()`, computed once per patch by the caller).
+    #[inline]
+    pub fn load_on_wheel_at(
+        &self,
+        normal_force: f64,
+        creep: &CreepForces,
+        (sin_delta, cos_delta): (f64, f64),
+    ) -> ContactLoad {
+        let sign = self.side.sign();
+        let n = [0.0, sign * sin_delta, cos_delta];
+        let y = [0.0, cos_delta, -sign * sin_delta];
         let p = normal_force.max(0.0);
         ContactLoad {
             force: [
