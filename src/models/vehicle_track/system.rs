@@ -80,6 +80,22 @@ fn neg(a: [f64; 3]) -> [f64; 3] {
     [-a[0], -a[1], -a[2]]
 }
 
+/// The first [`STATE`] entries of `s` as an array, if `s` has exactly that many.
+#[inline]
+fn car_coordinates(s: &[f64]) -> Option<&[f64; STATE]> {
+    s.try_into().ok()
+}
+
+/// `s` cut or NaN-padded to [`STATE`] entries (NaN is what the finiteness check reports).
+#[cold]
+fn nan_padded(s: &[f64]) -> [f64; STATE] {
+    let mut padded = [f64::NAN; STATE];
+    for (p, value) in padded.iter_mut().zip(s) {
+        *p = *value;
+    }
+    padded
+}
+
 /// Motion of a body from the state vectors: translations at `base`, rotations at the given
 /// indices (None: held at 0). Out-of-range indices read NaN, which the step's finiteness check
 /// reports; they cannot occur with the constant layout.
@@ -282,9 +298,33 @@ impl System {
     /// Generalized forces for state (x, v) into `f` (one entry per coordinate), before the
     /// division by mass. Allocation-free; the seed's flow chart, stage by stage.
     pub(crate) fn forces(&mut self, x: &[f64], v: &[f64], f: &mut [f64; STATE]) {
+        // The car's coordinates as fixed-size arrays: every index below is a constant inside
+        // them, so the reads need no run-time bounds checks. A state of another length (which
+        // the constant layout cannot produce) is read NaN-padded, as before.
+        let (x_padded, v_padded);
+        let x = match car_coordinates(x) {
+            Some(x) => x,
+            None => {
+                x_padded = nan_padded(x);
+                &x_padded
+            }
+        };
+        let v = match car_coordinates(v) {
+            Some(v) => v,
+            None => {
+                v_padded = nan_padded(v);
+                &v_padded
+            }
+        };
+        self.forces_of(x, v, f);
+    }
+
+    /// [`Self::forces`] on the car's coordinates.
+    fn forces_of(&mut self, x: &[f64; STATE], v: &[f64; STATE], f: &mut [f64; STATE]) {
         for (fi, gi) in f.iter_mut().zip(&self.gravity) {
             *fi = *gi;
         }
+        let (x, v): (&[f64], &[f64]) = (x, v);
         let p = &self.p;
         let lay = &self.layout;
         let s = &mut self.scratch;
