@@ -635,10 +635,7 @@ impl ContactModel for ProfileContact {
         let (Some(row_a), Some(row_b)) = (row_a.get(rail), row_b.get(rail)) else {
             return [ContactPatch::open(side); PATCHES_PER_WHEEL];
         };
-        std::array::from_fn(|i| {
-            let (Some(pa), Some(pb)) = (row_a.get(i), row_b.get(i)) else {
-                return ContactPatch::open(side);
-            };
+        let patch = |pa: &PointData, pb: &PointData| {
             // The gap first (the second point is open nearly always); the rest of the row only
             // for a loaded point. Same interpolation and formulas as `PointData::lerp`.
             let lateral_offset = mix(pa.lateral_offset, pb.lateral_offset);
@@ -682,7 +679,10 @@ impl ContactModel for ProfileContact {
                 normal_force,
                 creep,
             }
-        })
+        };
+        let [main_a, second_a] = row_a;
+        let [main_b, second_b] = row_b;
+        [patch(main_a, main_b), patch(second_a, second_b)]
     }
 
     /// Linearised creepages at a point of lateral offset l and contact angle δ (small ψ; rails
