@@ -208,10 +208,18 @@ impl GeneratedProfile {
             return Err(IrregularityError::NonFiniteDistance { distance });
         }
         let h = self.params.grid_spacing;
-        let position = (distance / h).rem_euclid((self.index_mask + 1) as f64);
-        let cell = position.floor();
-        let fraction = position - cell;
-        let i0 = (cell as usize) & self.index_mask;
+        let position = distance / h;
+        // 0 ≤ position < 2⁵²: the integer part by truncation and the index by the mask (N is
+        // a power of two) give bit for bit what the wrapped position does (its fraction is the
+        // same exactly), without the remainder's `fmod` call and `floor`. Otherwise the wrap.
+        let position = if (0.0..4.503_599_627_370_496e15).contains(&position) {
+            position
+        } else {
+            position.rem_euclid((self.index_mask + 1) as f64)
+        };
+        let whole = position as i64;
+        let fraction = position - whole as f64;
+        let i0 = (whole as usize) & self.index_mask;
         let i1 = (i0 + 1) & self.index_mask;
         let mut value = [0.0; 4];
         let mut slope = [0.0; 4];

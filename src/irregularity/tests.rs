@@ -435,6 +435,48 @@ fn generated_sample_interpolates_and_wraps() {
     assert!(error.contains("NaN"), "{error}");
 }
 
+/// Oracle: the wrapped position by the remainder, s/h mod N (the form `sample` used before its
+/// fast path; `rem_euclid` is exact for these arguments), interpolated by hand. For s ≥ 0 the
+/// fast path (truncation and index mask) must give the same values bit for bit: the two
+/// positions differ by a multiple of N, so their fractions are the same exactly. Distances:
+/// a pseudo-random spread over ten periods, near multiples of the period and of h, and 0.
+#[test]
+fn fast_wrap_is_bit_identical_to_the_remainder() {
+    let profile = GeneratedProfile::new(params(SpectrumKind::GermanLow, 9)).unwrap();
+    let h = profile.params().grid_spacing;
+    let n = profile.channel_grid(0).len();
+    let period = profile.period();
+    let by_remainder = |s: f64| -> [f64; 4] {
+        let position = (s / h).rem_euclid(n as f64);
+        let cell = position.floor();
+        let fraction = position - cell;
+        let i0 = (cell as usize) & (n - 1);
+        let i1 = (i0 + 1) & (n - 1);
+        std::array::from_fn(|c| {
+            let g = profile.channel_grid(c);
+            g[i0] + fraction * (g[i1] - g[i0])
+        })
+    };
+    let mut distances = vec![0.0, h, period - 1e-9, period, period + 1e-9, 7.0 * period];
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    for _ in 0..2000 {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        distances.push((state >> 11) as f64 / (1u64 << 53) as f64 * 10.0 * period);
+    }
+    for k in 0..100 {
+        distances.push(k as f64 * 1234.5 * h);
+    }
+    for s in distances {
+        let got = profile.sample(s).unwrap().value.to_array();
+        let want = by_remainder(s);
+        for c in 0..4 {
+            assert_eq!(got[c].to_bits(), want[c].to_bits(), "s = {s}, channel {c}");
+        }
+    }
+}
+
 /// Oracle: the combination rule of the module doc, inverted: c = left − right vertical,
 /// g = right − left lateral, v and a the means. Exact up to rounding.
 #[test]
