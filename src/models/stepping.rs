@@ -35,6 +35,9 @@ pub fn substep_time(t0: f64, step: f64, k: u64, n: u64) -> f64 {
 /// Fails if a coordinate of `positions` is not finite: the error names the time `t` [s] and
 /// the coordinate's index in the model's state (`first`, the index of `positions[0]`).
 pub fn ensure_finite(positions: &[f64], first: usize, t: f64) -> Result<(), ModelError> {
+    if all_finite(positions) {
+        return Ok(());
+    }
     match positions.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(ModelError(format!(
             "the state became non-finite at t = {t} s (coordinate {}): the integration is unstable; reduce integrator.dt",
@@ -42,6 +45,26 @@ pub fn ensure_finite(positions: &[f64], first: usize, t: f64) -> Result<(), Mode
         ))),
         None => Ok(()),
     }
+}
+
+/// True if every entry is finite. x·0 is ±0 for a finite x and NaN for ±∞ or NaN, and a sum
+/// with a NaN term is NaN: four independent running sums of those (which the compiler
+/// vectorizes; a search for the first non-finite entry does not) instead of one test and
+/// branch per entry, on the hot path of every substep.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let mut sums = [0.0_f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (s, x) in sums.iter_mut().zip(chunk) {
+            *s += x * 0.0;
+        }
+    }
+    for (s, x) in sums.iter_mut().zip(rest) {
+        *s += x * 0.0;
+    }
+    !(sums[0] + sums[1] + sums[2] + sums[3]).is_nan()
 }
 
 #[cfg(test)]
@@ -57,6 +80,24 @@ mod tests {
         assert!((h - 0.75e-5).abs() < 1e-20);
         assert_eq!(substeps(1e-7, 1e-5), (1, 1e-7));
         assert_eq!(substep_time(0.3, 0.1, 4, 4), 0.3 + 0.1);
+    }
+
+    /// Oracle: `f64::is_finite` entry by entry, for every length 0 … 11 with one ∞, −∞ or NaN
+    /// at every position (the lane sums and the remainder loop both covered), and huge finite
+    /// values (f64::MAX: x·0 stays 0, and 0 + 0 cannot overflow).
+    #[test]
+    fn all_finite_agrees_with_is_finite() {
+        for n in 0..12 {
+            let clean = vec![f64::MAX; n];
+            assert!(all_finite(&clean));
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                for i in 0..n {
+                    let mut v = clean.clone();
+                    v[i] = bad;
+                    assert!(!all_finite(&v), "n {n}, entry {i} = {bad}");
+                }
+            }
+        }
     }
 
     #[test]
