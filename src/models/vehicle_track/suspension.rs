@@ -25,8 +25,21 @@ impl MaxwellDamper {
     /// on body b along +axis (body a gets −F). Unconditionally stable for any dt.
     #[inline]
     pub fn advance(&self, force: f64, elongation_rate: f64, dt: f64) -> f64 {
+        self.advance_with_decay(force, elongation_rate, self.decay(dt))
+    }
+
+    /// e^(−dt/τ), the relaxation factor over `dt` [s] (the same for every damper of these
+    /// parameters: computed once per substep).
+    #[inline]
+    pub fn decay(&self, dt: f64) -> f64 {
+        (-dt * self.series_stiffness / self.damping).exp()
+    }
+
+    /// [`Self::advance`] with the relaxation factor `decay` = [`Self::decay`] of the interval.
+    #[inline]
+    pub fn advance_with_decay(&self, force: f64, elongation_rate: f64, decay: f64) -> f64 {
         let steady = self.damping * elongation_rate;
-        steady + (force - steady) * (-dt * self.series_stiffness / self.damping).exp()
+        steady + (force - steady) * decay
     }
 }
 
