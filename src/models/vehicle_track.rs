@@ -464,7 +464,16 @@ impl VehicleTrack {
             .map_err(|e| ModelError(e.to_string()))
     }
 
-    fn write_outputs(&mut self, vars: &mut VariableStore) -> Result<(), ModelError> {
+    /// Writes the outputs of the current state. `evaluated`: the scratch already holds the
+    /// forces at this state — after a step on rigid track, whose last substep evaluated them at
+    /// its end point (the integrator's accelerations are of the new state) with the yaw-damper
+    /// forces that were then committed, so re-evaluating with them held would repeat the very
+    /// same computation bit for bit. Otherwise (initialization, slab track) they are evaluated.
+    fn write_outputs(
+        &mut self,
+        vars: &mut VariableStore,
+        evaluated: bool,
+    ) -> Result<(), ModelError> {
         let (Some(sys), Some(integ)) = (self.system.as_mut(), self.integrator.as_ref()) else {
             return Err(ModelError("VehicleTrack is not initialized".into()));
         };
@@ -472,10 +481,12 @@ impl VehicleTrack {
         let (v, vt) = system::split_state(integ.velocity());
         let (a, at_track) = system::split_state(integ.acceleration());
         let at = |s: &[f64], i: usize| s.get(i).copied().unwrap_or(f64::NAN);
-        // Re-evaluate the forces at the current state so that every output is of time t.
-        let mut f = [0.0; STATE];
         sys.maxwell = MaxwellUpdate::Hold;
-        sys.coupled_forces(x, v, xt, vt, &mut f)?;
+        if !(evaluated && sys.track.is_none()) {
+            // Evaluate the forces at the current state so that every output is of time t.
+            let mut f = [0.0; STATE];
+            sys.coupled_forces(x, v, xt, vt, &mut f)?;
+        }
         // Slab-track outputs (0 on rigid track).
         let mut rail = [0.0; slab::CONTACTS];
         let (mut fastener, mut slab_acc) = (0.0, 0.0);
@@ -904,7 +915,7 @@ impl Model for VehicleTrack {
         self.system = Some(sys);
         self.integrator = Some(integ);
         self.time = start_time;
-        self.write_outputs(vars)
+        self.write_outputs(vars, false)
     }
 
     fn do_step(
@@ -964,7 +975,7 @@ impl Model for VehicleTrack {
             time + step,
         )?;
         self.time = time + step;
-        self.write_outputs(vars)
+        self.write_outputs(vars, true)
     }
 }
 
@@ -972,6 +983,51 @@ impl Model for VehicleTrack {
 #[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 mod tests {
     use super::*;
+
+    /// Oracle: a second evaluation. After a step on rigid track the outputs come from the last
+    /// substep's forces (no re-evaluation); evaluating the forces again at the final state with
+    /// the committed yaw-damper forces must give every Real variable bit for bit. Generated
+    /// irregularity at 300 km/h with traction, so contact, creep, yaw dampers and drive units
+    /// all carry load; five 1 ms steps.
+    #[test]
+    fn outputs_after_a_step_equal_a_fresh_evaluation() {
+        let mut vars = VariableStore::new(&DESCRIPTION);
+        vars.set_integer(vr::IRREGULARITY_SOURCE, 2).unwrap();
+        vars.set_real(vr::VEHICLE_SPEED_START, 300.0 / 3.6).unwrap();
+        vars.set_real(vr::MOTOR1_TORQUE, 2000.0).unwrap();
+        let mut model = VehicleTrack::instantiate(&InstanceContext::default()).unwrap();
+        let mut log = Vec::new();
+        model.initialize(&mut vars, 0.0, &mut log).unwrap();
+        let reals = |vars: &VariableStore| -> Vec<(u32, u64)> {
+            DESCRIPTION
+                .variables
+                .iter()
+                .filter_map(|v| {
+                    let r = vars.real(v.value_reference).ok()?;
+                    Some((v.value_reference, r.to_bits()))
+                })
+                .collect()
+        };
+        for k in 0..5 {
+            model
+                .do_step(&mut vars, k as f64 * 1e-3, 1e-3, &mut log)
+                .unwrap();
+            let reused = reals(&vars);
+            model.write_outputs(&mut vars, false).unwrap();
+            let fresh = reals(&vars);
+            assert!(reused.len() > 100);
+            for ((r, a), (_, b)) in reused.iter().zip(&fresh) {
+                assert_eq!(
+                    a,
+                    b,
+                    "step {k}: output {} differs: {} vs {}",
+                    DESCRIPTION.variable(*r).map(|v| v.name).unwrap_or("?"),
+                    f64::from_bits(*a),
+                    f64::from_bits(*b)
+                );
+            }
+        }
+    }
 
     /// Oracle: the XML's declared layout. The model addresses gearbox K and wheelset K outputs
     /// (and irregularity inputs) as the first one's value reference plus a stride; every
