@@ -599,7 +599,9 @@ impl ProfileContact {
         let position = ((lateral_displacement - self.first_lateral_displacement) / self.step)
             .clamp(0.0, last as f64);
         let position = if position.is_nan() { 0.0 } else { position };
-        let lower = (position as usize).min(last.saturating_sub(1));
+        // A table has far fewer than 2³¹ rows: the 32-bit conversion (one instruction, unlike
+        // the unsigned 64-bit one) is exact.
+        let lower = (position as u32 as usize).min(last.saturating_sub(1));
         let t = position - lower as f64;
         let a = self.rows.get(lower)?;
         match self.rows.get(lower + 1) {

@@ -383,8 +383,13 @@ impl System {
 
     /// [`Self::forces`] on the car's coordinates.
     fn forces_of(&mut self, x: &[f64; STATE], v: &[f64; STATE], f: &mut [f64; STATE]) {
-        for (fi, gi) in f.iter_mut().zip(&self.gravity) {
-            *fi = *gi;
+        match self.gravity.get(..STATE) {
+            Some(g) => f.copy_from_slice(g),
+            None => {
+                for (fi, gi) in f.iter_mut().zip(&self.gravity) {
+                    *fi = *gi;
+                }
+            }
         }
         let (x, v): (&[f64], &[f64]) = (x, v);
         let p = &self.p;
