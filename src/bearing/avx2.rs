@@ -194,7 +194,10 @@ fn single_row_chunk(
     sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
     sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
     sums.max_force = _mm256_max_pd(force, sums.max_force);
-    sums.loaded += _mm256_movemask_pd(contact).count_ones();
+    // Set bits of the 4-bit mask by table (`count_ones` is a bit-twiddling sequence without
+    // the popcnt feature, which this function does not enable).
+    const SET_BITS: [u32; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
+    sums.loaded += SET_BITS[(_mm256_movemask_pd(contact) & 15) as usize];
 }
 
 /// [`super::rolling_bearing::single_row_lanes`] on AVX2.

@@ -445,7 +445,9 @@ impl RollingBearing {
     ) -> ElementSums {
         let mut sums = ElementSums::default();
         let axial_overlap = self.axial_sense * deflection.dy * self.sin_contact_angle;
-        if self.certainly_unloaded(deflection, axial_overlap.abs()) {
+        // One contact per roller: its overlap carries the axial part with its sign, so a cone
+        // lifted off its cup (a < 0) widens the unloaded range.
+        if self.certainly_unloaded(deflection, axial_overlap) {
             return sums;
         }
         let frame = CageFrame::new(deflection, rotation);
@@ -474,20 +476,21 @@ impl RollingBearing {
         sums
     }
 
-    /// True when no contact can have a positive overlap: every δ = (d·e_j − g)·cos α ± a is at
-    /// most (|d| − g)·cos α + |a| (|a| = `axial_size` [m]), and that is ≤ −slack, i.e.
-    /// |d| ≤ R = g − (|a| + slack)/cos α, tested as |d|² ≤ R² (no square root) when R > 0. The
+    /// True when no contact can have a positive overlap: every δ = (d·e_j − g)·cos α + a_c is at
+    /// most (|d| − g)·cos α + a (a = `axial_bound` [m]: the signed axial part s·d_y·sin α of a
+    /// single row's one contact, or |d_y|·sin α for the FPCB's two), and that is ≤ −slack, i.e.
+    /// |d| ≤ R = g − (a + slack)/cos α, tested as |d|² ≤ R² (no square root) when R > 0. The
     /// slack 1e-12·(|d_x| + |d_z| + g + |d_y|) is far above the round-off of δ and of |d|², so
     /// a bearing reported unloaded is one the element loop would have found entirely unloaded
     /// (the same zero sums, bit for bit).
     #[inline]
-    fn certainly_unloaded(&self, deflection: &RingDeflection, axial_size: f64) -> bool {
+    fn certainly_unloaded(&self, deflection: &RingDeflection, axial_bound: f64) -> bool {
         let slack = 1e-12
             * (deflection.dx.abs()
                 + deflection.dz.abs()
                 + self.radial_clearance
                 + deflection.dy.abs());
-        let reach = self.radial_clearance - (axial_size + slack) / self.cos_contact_angle;
+        let reach = self.radial_clearance - (axial_bound + slack) / self.cos_contact_angle;
         reach > 0.0
             && deflection.dx * deflection.dx + deflection.dz * deflection.dz <= reach * reach
     }
@@ -1157,6 +1160,60 @@ mod unit_tests {
         let zero = bearing.evaluate_rotated(&RingDeflection::default(), &rotation);
         assert_eq!(zero.force, [0.0; 3]);
         assert_eq!(zero.loaded_elements, 0);
+    }
+
+    /// Oracle: the direct per-element formula ([`RollingBearing::element_loads`]: `sin_cos` of
+    /// every azimuth). Whenever the shortcut reports a bearing unloaded, no element of the
+    /// direct formula has a positive overlap, and the evaluation is exactly zero. Deflections are
+    /// drawn around the shortcut's boundary for all five default bearings (both axial senses of
+    /// the tapered pair, the FPCB's two contacts), with axial parts of both signs up to ten
+    /// clearances (a cone lifted off its cup included), and the lifted-off case must be caught.
+    #[test]
+    fn the_unloaded_shortcut_never_hides_a_loaded_element() {
+        let mut uniform = crate::test_rng::uniform(0x51A5_7E00_D0C0_FFEE);
+        for geometry in crate::bearing::default_drive_unit_bearings() {
+            let bearing = RollingBearing::new(&geometry).unwrap();
+            let g = bearing.radial_clearance;
+            let mut contacts = vec![ElementContact::default(); bearing.contact_count()];
+            let (mut shortcut, mut lifted_off) = (0, 0);
+            for _ in 0..20_000 {
+                let (radius, angle) = (2.0 * g * uniform(), TAU * uniform());
+                let dy = 10.0 * g * (2.0 * uniform() - 1.0);
+                let deflection = RingDeflection {
+                    dx: radius * angle.cos(),
+                    dy,
+                    dz: radius * angle.sin(),
+                };
+                let axial = if bearing.kind == BearingKind::FourPointContactBall {
+                    (dy * bearing.sin_contact_angle).abs()
+                } else {
+                    bearing.axial_sense * dy * bearing.sin_contact_angle
+                };
+                if !bearing.certainly_unloaded(&deflection, axial) {
+                    continue;
+                }
+                shortcut += 1;
+                lifted_off += usize::from(axial < 0.0 && radius > g);
+                let cage = TAU * uniform();
+                bearing
+                    .element_loads(&deflection, cage, &mut contacts)
+                    .unwrap();
+                for c in &contacts {
+                    assert!(
+                        c.overlap <= 0.0,
+                        "{:?}: {deflection:?} {}",
+                        bearing.kind,
+                        c.overlap
+                    );
+                }
+                let load = bearing.evaluate(&deflection, cage);
+                assert_eq!((load.force, load.loaded_elements), ([0.0; 3], 0));
+            }
+            assert!(shortcut > 300, "{:?}: {shortcut}", bearing.kind);
+            if bearing.kind == BearingKind::TaperedRoller && bearing.sin_contact_angle > 0.0 {
+                assert!(lifted_off > 100, "{:?}: {lifted_off}", bearing.kind);
+            }
+        }
     }
 
     /// Oracle: the derived form (`serde(from/into)` through `RollingBearingFields`) must keep
