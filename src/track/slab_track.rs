@@ -288,6 +288,19 @@ pub struct SlabTrack {
     shift_rhs: Vec<f64>,
     /// k_v·c_i + c_v·ċ_i of one slab's modes.
     slab_mode_combination: Vec<f64>,
+    /// The slab's seat mode values regrouped four seats to a lane group for [`seat_sums`]:
+    /// [group][mode][lane], seat r = 4·group + lane (rail-major, zero past the last seat).
+    seat_lanes: Vec<f64>,
+    /// The seat mode values row-major [seat][mode] with each row zero-padded to a multiple of
+    /// 32 modes, for [`seat_reactions`].
+    seat_rows_padded: Vec<f64>,
+    /// One slab's plate-mode forces, padded like a row of `seat_rows_padded`.
+    slab_force: Vec<f64>,
+    /// Per seat of one slab (a multiple of 4 long): Σ_i φ_i·(k_v·c_i + c_v·ċ_i), then the
+    /// vertical and lateral pad forces.
+    seat_z: Vec<f64>,
+    seat_fz: Vec<f64>,
+    seat_fy: Vec<f64>,
     /// Y_k at each stored contact load, row-major [load][mode].
     load_modes: Vec<f64>,
     /// Local position (and rail-independent) for which row i of `load_modes` was last filled by
@@ -419,6 +432,8 @@ impl SlabTrack {
             mass.push(slab_yaw_inertia);
         }
         let width2 = r.foot_width * r.foot_width / 12.0;
+        let (seat_lanes, seat_rows_padded, seat_groups, padded_modes) =
+            seat_tables(&slab_modes.seat_values, slab_modes.count, 2 * seats);
         let counts = ModeCounts {
             vertical: kv,
             lateral: kl,
@@ -480,6 +495,12 @@ impl SlabTrack {
             load_modes: vec![0.0; w.max_contacts * kmax],
             load_modes_at: vec![f64::NAN; w.max_contacts],
             slab_mode_combination: vec![0.0; counts.slab],
+            seat_lanes,
+            seat_rows_padded,
+            slab_force: vec![0.0; padded_modes],
+            seat_z: vec![0.0; 4 * seat_groups],
+            seat_fz: vec![0.0; 4 * seat_groups],
+            seat_fy: vec![0.0; 4 * seat_groups],
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
@@ -1055,9 +1076,11 @@ impl SlabTrack {
                 )?;
             }
         }
-        // 3. Slab side: pad forces, slab loads, mortar.
+        // 3. Slab side: pad forces, slab loads, mortar, four seats (or four modes) per lane
+        // group (see `seat_sums` and `seat_reactions`).
         let seats = self.seats;
         let nm = self.counts.slab;
+        let seat_count = 2 * seats;
         let mut force_max: f64 = 0.0;
         let slab_x = x.get(self.slab_start..).unwrap_or(&[]);
         let slab_v = v.get(self.slab_start..).unwrap_or(&[]);
@@ -1074,7 +1097,8 @@ impl SlabTrack {
             let dlat = v_rigid.first().copied().unwrap_or(0.0);
             let dyaw = v_rigid.get(1).copied().unwrap_or(0.0);
             // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i of each mode.
-            let rows = f_modes
+            let force = &mut self.slab_force;
+            let rows = force
                 .iter_mut()
                 .zip(&mut self.slab_mode_combination)
                 .zip(x_modes.iter().zip(v_modes))
@@ -1083,42 +1107,73 @@ impl SlabTrack {
                 *fe = -(kq * q + self.slab_modal_damping * dq);
                 *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
             }
-            let mut slab_lateral = 0.0;
-            let mut slab_yaw = 0.0;
-            let mut seat_rows = self.slab_modes.seat_values.chunks_exact(nm.max(1));
+            if let Some(pad) = force.get_mut(nm..) {
+                pad.iter_mut().for_each(|e| *e = 0.0);
+            }
+            // No plate modes (all above the slab cut-off): the seats do not move (z = 0).
+            seat_sums(
+                &self.seat_lanes,
+                &self.slab_mode_combination,
+                &mut self.seat_z,
+            );
+            // Pad forces at the seats of slab s, rail-major (seat r = rail·n_seat + j_local).
+            let range = s * seats..(s + 1) * seats;
             for rail in 0..2 {
                 let at = &self.at_support[rail];
-                let sf = &mut self.support_force[rail];
-                for (j_local, offset) in self.seat_offset.iter().enumerate().take(seats) {
-                    // No plate modes (all above the slab cut-off): the seats do not move.
-                    let row = seat_rows.next().unwrap_or(&[]);
-                    let j = s * seats + j_local;
-                    let z_comb = dot(row, &self.slab_mode_combination);
+                let [s0, s1, s2] = &mut self.support_force[rail];
+                let part = rail * seats..(rail + 1) * seats;
+                let seat = |field: usize| {
+                    at.get(field)
+                        .and_then(|v| v.get(range.clone()))
+                        .unwrap_or(&[])
+                };
+                let rails = seat(0).iter().zip(seat(1)).zip(seat(2));
+                let outs = s0
+                    .get_mut(range.clone())
+                    .unwrap_or(&mut [])
+                    .iter_mut()
+                    .zip(s1.get_mut(range.clone()).unwrap_or(&mut []))
+                    .zip(s2.get_mut(range.clone()).unwrap_or(&mut []));
+                let locals = self
+                    .seat_z
+                    .get(part.clone())
+                    .unwrap_or(&[])
+                    .iter()
+                    .zip(self.seat_fz.get_mut(part.clone()).unwrap_or(&mut []))
+                    .zip(self.seat_fy.get_mut(part).unwrap_or(&mut []))
+                    .zip(&self.seat_offset);
+                for ((((az, ay), at), ((oz, oy), ot)), (((z, fzo), fyo), offset)) in
+                    rails.zip(outs).zip(locals)
+                {
                     let y_comb = fp.lateral_stiffness * (lat + offset * yaw)
                         + fp.lateral_damping * (dlat + offset * dyaw);
-                    let rz = norm * at[0].get(j).copied().unwrap_or(0.0);
-                    let ry = norm * at[1].get(j).copied().unwrap_or(0.0);
-                    let rt = norm * at[2].get(j).copied().unwrap_or(0.0);
-                    let fz = z_comb - rz;
-                    let fy = y_comb - ry;
-                    let mt = -rt - foot * fy;
-                    force_max = force_max.max(fz.abs());
-                    if let Some(e) = sf[0].get_mut(j) {
-                        *e = fz;
-                    }
-                    if let Some(e) = sf[1].get_mut(j) {
-                        *e = fy;
-                    }
-                    if let Some(e) = sf[2].get_mut(j) {
-                        *e = mt;
-                    }
-                    // Reactions on the slab: −fz at the seat, −fy on Y_s and ψ_s.
-                    for (fe, phi) in f_modes.iter_mut().zip(row) {
-                        *fe -= phi * fz;
-                    }
-                    slab_lateral -= fy;
-                    slab_yaw -= fy * offset;
+                    let fz = z - norm * az;
+                    let fy = y_comb - norm * ay;
+                    let mt = -(norm * at) - foot * fy;
+                    *oz = fz;
+                    *oy = fy;
+                    *ot = mt;
+                    *fzo = fz;
+                    *fyo = fy;
                 }
+            }
+            // Reactions on the slab: −fz at the seats, −fy on Y_s and ψ_s, seat after seat.
+            let mut slab_lateral = 0.0;
+            let mut slab_yaw = 0.0;
+            let seat_forces = self.seat_fz.iter().zip(&self.seat_fy).take(seat_count);
+            let offsets = self.seat_offset.iter().cycle();
+            for ((fz, fy), offset) in seat_forces.zip(offsets) {
+                force_max = force_max.max(fz.abs());
+                slab_lateral -= fy;
+                slab_yaw -= fy * offset;
+            }
+            seat_reactions(
+                &self.seat_rows_padded,
+                self.seat_fz.get(..seat_count).unwrap_or(&[]),
+                force,
+            );
+            for (fe, e) in f_modes.iter_mut().zip(force.iter()) {
+                *fe = *e;
             }
             if let [fy, fpsi, ..] = f_rigid {
                 *fy = slab_lateral
@@ -1691,6 +1746,98 @@ fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64
         rest = tail;
     }
     out
+}
+
+/// The seat tables of [`SlabTrack`] from the row-major [seat][mode] values of `seat_count`
+/// seats and `nm` modes: (`seat_lanes`, `seat_rows_padded`, lane groups, padded mode count).
+fn seat_tables(values: &[f64], nm: usize, seat_count: usize) -> (Vec<f64>, Vec<f64>, usize, usize) {
+    let groups = seat_count.div_ceil(4);
+    let padded = nm.div_ceil(32) * 32;
+    let mut lanes = vec![0.0; groups * nm * 4];
+    let mut rows = vec![0.0; seat_count * padded];
+    for r in 0..seat_count {
+        for i in 0..nm {
+            let value = values.get(r * nm + i).copied().unwrap_or(0.0);
+            if let Some(e) = lanes.get_mut(((r / 4) * nm + i) * 4 + r % 4) {
+                *e = value;
+            }
+            if let Some(e) = rows.get_mut(r * padded + i) {
+                *e = value;
+            }
+        }
+    }
+    (lanes, rows, groups, padded)
+}
+
+/// `out[r] = dot(φ_r, comb)` for every seat r of one slab, four seats per lane group: per lane
+/// the same products and sums in the same order as [`dot`] (eight partial sums over the blocks
+/// of eight modes, their sum from the `Sum` neutral element, then the remaining modes), so each
+/// result is bit-identical to `dot(row_r, comb)` while the lanes are contiguous in memory
+/// (`lanes` as `seat_lanes`: [group][mode][lane]).
+#[inline(always)]
+fn seat_sums(lanes: &[f64], comb: &[f64], out: &mut [f64]) {
+    let nm = comb.len();
+    let neutral: f64 = std::iter::empty::<&f64>().sum();
+    let full = nm / 8;
+    for (g, o) in out.chunks_exact_mut(4).enumerate() {
+        let group = lanes.get(g * 4 * nm..(g + 1) * 4 * nm).unwrap_or(&[]);
+        let (blocks, rest) = group.split_at(4 * 8 * full.min(group.len() / 32));
+        let mut acc = [[0.0f64; 4]; 8];
+        for (b8, c8) in blocks.chunks_exact(32).zip(comb.chunks_exact(8)) {
+            for ((a, b4), c) in acc.iter_mut().zip(b8.chunks_exact(4)).zip(c8) {
+                for (a, b) in a.iter_mut().zip(b4) {
+                    *a += b * c;
+                }
+            }
+        }
+        let mut sum = [neutral; 4];
+        for a in &acc {
+            for (s, e) in sum.iter_mut().zip(a) {
+                *s += e;
+            }
+        }
+        for (b4, c) in rest
+            .chunks_exact(4)
+            .zip(comb.get(8 * full..).unwrap_or(&[]))
+        {
+            for (s, b) in sum.iter_mut().zip(b4) {
+                *s += b * c;
+            }
+        }
+        if let Ok(o) = <&mut [f64; 4]>::try_from(o) {
+            *o = sum;
+        }
+    }
+}
+
+/// `force[i] −= φ_r[i]·fz[r]` for the seats r in order (as the seat loop subtracted them one
+/// seat at a time), 32 modes at a time held in registers; `rows` as `seat_rows_padded`,
+/// `force` padded to the same multiple of 32.
+#[inline(always)]
+fn seat_reactions(rows: &[f64], fz: &[f64], force: &mut [f64]) {
+    let padded = force.len();
+    for (g, f32s) in force.chunks_exact_mut(32).enumerate() {
+        let mut acc = [[0.0f64; 4]; 8];
+        for (a, f4) in acc.iter_mut().zip(f32s.chunks_exact(4)) {
+            for (a, f) in a.iter_mut().zip(f4) {
+                *a = *f;
+            }
+        }
+        for (r, fz) in fz.iter().enumerate() {
+            let start = r * padded + 32 * g;
+            let row = rows.get(start..start + 32).unwrap_or(&[]);
+            for (a, p4) in acc.iter_mut().zip(row.chunks_exact(4)) {
+                for (a, p) in a.iter_mut().zip(p4) {
+                    *a -= p * fz;
+                }
+            }
+        }
+        for (a, f4) in acc.iter().zip(f32s.chunks_exact_mut(4)) {
+            for (a, f) in a.iter().zip(f4) {
+                *f = *a;
+            }
+        }
+    }
 }
 
 /// `f[k] += a·y1[k] + b·y2[k]` over the common length.
