@@ -296,11 +296,16 @@ pub struct SlabTrack {
     seat_rows_padded: Vec<f64>,
     /// One slab's plate-mode forces, padded like a row of `seat_rows_padded`.
     slab_force: Vec<f64>,
-    /// Per seat of one slab (a multiple of 4 long): Σ_i φ_i·(k_v·c_i + c_v·ċ_i), then the
-    /// vertical and lateral pad forces.
-    seat_z: Vec<f64>,
-    seat_fz: Vec<f64>,
-    seat_fy: Vec<f64>,
+    /// One slab's seat sums Σ_i φ_i·(k_v·c_i + c_v·ċ_i) (a multiple of 4 long, rail-major).
+    seat_sum: Vec<f64>,
+    /// The seat sum under each support of each rail [rail][support].
+    seat_z: [Vec<f64>; 2],
+    /// k_l·(Y_s + e_j·ψ_s) + c_l·(Ẏ_s + e_j·ψ̇_s) under each support (the same for both rails).
+    seat_lateral: Vec<f64>,
+    /// Seat offset e_j from its slab's centre of each support [m].
+    support_offset: Vec<f64>,
+    /// fy·e_j at each support of each rail.
+    seat_fy_offset: [Vec<f64>; 2],
     /// Y_k at each stored contact load, row-major [load][mode].
     load_modes: Vec<f64>,
     /// Local position (and rail-independent) for which row i of `load_modes` was last filled by
@@ -393,7 +398,7 @@ impl SlabTrack {
         let seat_x: Vec<f64> = (0..seats)
             .map(|j| (j as f64 + 0.5) * spacing - overhang)
             .collect();
-        let seat_offset = seat_x.iter().map(|x| x - 0.5 * s.length).collect();
+        let seat_offset: Vec<f64> = seat_x.iter().map(|x| x - 0.5 * s.length).collect();
         let slab_modes = SlabModes::new(
             &PlateSpec {
                 length: s.length,
@@ -432,6 +437,9 @@ impl SlabTrack {
             mass.push(slab_yaw_inertia);
         }
         let width2 = r.foot_width * r.foot_width / 12.0;
+        let support_offset: Vec<f64> = (0..n)
+            .map(|j| seat_offset.get(j % seats).copied().unwrap_or(0.0))
+            .collect();
         let (seat_lanes, seat_rows_padded, seat_groups, padded_modes) =
             seat_tables(&slab_modes.seat_values, slab_modes.count, 2 * seats);
         let counts = ModeCounts {
@@ -498,9 +506,11 @@ impl SlabTrack {
             seat_lanes,
             seat_rows_padded,
             slab_force: vec![0.0; padded_modes],
-            seat_z: vec![0.0; 4 * seat_groups],
-            seat_fz: vec![0.0; 4 * seat_groups],
-            seat_fy: vec![0.0; 4 * seat_groups],
+            seat_sum: vec![0.0; 4 * seat_groups],
+            seat_z: [vec![0.0; n], vec![0.0; n]],
+            seat_lateral: vec![0.0; n],
+            support_offset,
+            seat_fy_offset: [vec![0.0; n], vec![0.0; n]],
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
@@ -941,11 +951,8 @@ impl SlabTrack {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), TrackError> {
-        self.forces_body(x, v, a, true)?;
-        for (ai, m) in a.iter_mut().zip(&self.inverse_mass) {
-            *ai *= m;
-        }
-        Ok(())
+        // M⁻¹ is applied inside, at each entry's last write.
+        self.forces_body(x, v, a, true, true)
     }
 
     /// Generalised forces F(X, V) (not yet divided by the masses) into `f`. Every entry of `f` is
@@ -959,7 +966,7 @@ impl SlabTrack {
         with_loads: bool,
     ) -> Result<(), TrackError> {
         match self.kernel {
-            Kernel::Portable => self.forces_body(x, v, f, with_loads),
+            Kernel::Portable => self.forces_body(x, v, f, with_loads, false),
             // SAFETY: `Kernel::Avx2` is only set after the CPU reported AVX2; the body is safe
             // code.
             #[cfg(target_arch = "x86_64")]
@@ -977,7 +984,7 @@ impl SlabTrack {
         f: &mut [f64],
         with_loads: bool,
     ) -> Result<(), TrackError> {
-        self.forces_body(x, v, f, with_loads)
+        self.forces_body(x, v, f, with_loads, false)
     }
 
     /// Which compiled version of the hot loops runs (tests compare them).
@@ -987,6 +994,9 @@ impl SlabTrack {
         self.transform.set_kernel(kernel);
     }
 
+    /// With `scale`, every entry is multiplied by its inverse mass at its last write (the
+    /// accelerations; the masses are uniform per field, and x·(1/m) is the product the separate
+    /// M⁻¹ pass formed); without, by 1 (bit-for-bit the forces).
     #[inline(always)]
     fn forces_body(
         &mut self,
@@ -994,6 +1004,7 @@ impl SlabTrack {
         v: &[f64],
         f: &mut [f64],
         with_loads: bool,
+        scale: bool,
     ) -> Result<(), TrackError> {
         self.check_len("x", x.len())?;
         self.check_len("v", v.len())?;
@@ -1008,6 +1019,27 @@ impl SlabTrack {
         let (ktor, ctor) = (self.pad_torsion_stiffness, self.pad_torsion_damping);
         let norm = (2.0 / self.length).sqrt();
         let rd = self.rail_dofs;
+        let nm = self.counts.slab;
+        // The inverse mass of the first DOF of each field (the same in the whole field).
+        let inverse = |i: usize| {
+            if scale {
+                self.inverse_mass.get(i).copied().unwrap_or(1.0)
+            } else {
+                1.0
+            }
+        };
+        let im_rail = [
+            inverse(0),
+            inverse(kv),
+            inverse(2 * kv),
+            inverse(2 * kv + kl),
+            inverse(2 * kv + 2 * kl),
+        ];
+        let im_slab = [
+            inverse(self.slab_start),
+            inverse(self.slab_start + nm),
+            inverse(self.slab_start + nm + 1),
+        ];
         let (f_rails, f_slabs) = f.split_at_mut(self.slab_start.min(f.len()));
         // 1. Rail internal forces and the pad combinations k·q + c·q̇ folded onto the N supports.
         for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
@@ -1022,10 +1054,11 @@ impl SlabTrack {
                 .enumerate()
             {
                 let [c1, c2, c3] = &self.bending_coefficients[plane];
+                let im_p = im_rail[2 * plane + 1];
                 let rows = fq.iter_mut().zip(fpp.iter_mut()).zip(q.iter().zip(p));
                 for (((fq, fpp), (q, p)), ((c1, c2), c3)) in rows.zip(c1.iter().zip(c2).zip(c3)) {
                     *fq = c2 * p - c1 * q;
-                    *fpp = c2 * q - c3 * p;
+                    *fpp = (c2 * q - c3 * p) * im_p;
                 }
             }
             for ((fe, r), c) in fr.iter_mut().zip(xr).zip(&self.torsion_coefficient) {
@@ -1076,110 +1109,127 @@ impl SlabTrack {
                 )?;
             }
         }
-        // 3. Slab side: pad forces, slab loads, mortar, four seats (or four modes) per lane
-        // group (see `seat_sums` and `seat_reactions`).
+        // 3. Slab side: pad forces, slab loads, mortar. Three passes: (a) per slab the mortar
+        // forces, the pad combination of the plate modes and its value at every seat (four
+        // seats per lane group, `seat_sums`), and the lateral pad combination at its seats;
+        // (b) per rail the pad forces at all N supports (four per lane group); (c) per slab the
+        // reactions on its modes (32 modes at a time, `seat_reactions`), Y_s and ψ_s. Per
+        // quantity the operations and their order are those of the former seat-by-seat loop.
         let seats = self.seats;
-        let nm = self.counts.slab;
-        let seat_count = 2 * seats;
-        let mut force_max: f64 = 0.0;
         let slab_x = x.get(self.slab_start..).unwrap_or(&[]);
         let slab_v = v.get(self.slab_start..).unwrap_or(&[]);
-        let blocks = f_slabs
-            .chunks_exact_mut(self.slab_dofs)
-            .zip(slab_x.chunks_exact(self.slab_dofs))
-            .zip(slab_v.chunks_exact(self.slab_dofs));
-        for (s, ((fs, xs), vs)) in blocks.enumerate() {
-            let (f_modes, f_rigid) = fs.split_at_mut(nm.min(fs.len()));
-            let (x_modes, x_rigid) = xs.split_at(nm.min(xs.len()));
-            let (v_modes, v_rigid) = vs.split_at(nm.min(vs.len()));
-            let lat = x_rigid.first().copied().unwrap_or(0.0);
-            let yaw = x_rigid.get(1).copied().unwrap_or(0.0);
-            let dlat = v_rigid.first().copied().unwrap_or(0.0);
-            let dyaw = v_rigid.get(1).copied().unwrap_or(0.0);
-            // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i of each mode.
-            let force = &mut self.slab_force;
-            let rows = force
-                .iter_mut()
-                .zip(&mut self.slab_mode_combination)
-                .zip(x_modes.iter().zip(v_modes))
-                .zip(&self.slab_modal_stiffness);
-            for (((fe, comb), (q, dq)), kq) in rows {
-                *fe = -(kq * q + self.slab_modal_damping * dq);
-                *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
-            }
-            if let Some(pad) = force.get_mut(nm..) {
-                pad.iter_mut().for_each(|e| *e = 0.0);
-            }
-            // No plate modes (all above the slab cut-off): the seats do not move (z = 0).
-            seat_sums(
-                &self.seat_lanes,
-                &self.slab_mode_combination,
-                &mut self.seat_z,
-            );
-            // Pad forces at the seats of slab s, rail-major (seat r = rail·n_seat + j_local).
-            let range = s * seats..(s + 1) * seats;
-            for rail in 0..2 {
-                let at = &self.at_support[rail];
-                let [s0, s1, s2] = &mut self.support_force[rail];
-                let part = rail * seats..(rail + 1) * seats;
-                let seat = |field: usize| {
-                    at.get(field)
-                        .and_then(|v| v.get(range.clone()))
-                        .unwrap_or(&[])
-                };
-                let rails = seat(0).iter().zip(seat(1)).zip(seat(2));
-                let outs = s0
-                    .get_mut(range.clone())
-                    .unwrap_or(&mut [])
+        let rigid = |xs: &[f64], vs: &[f64]| {
+            let at = |s: &[f64], i: usize| s.get(nm + i).copied().unwrap_or(0.0);
+            (at(xs, 0), at(xs, 1), at(vs, 0), at(vs, 1))
+        };
+        let (kl_pad, cl_pad) = (fp.lateral_stiffness, fp.lateral_damping);
+        {
+            let blocks = f_slabs
+                .chunks_exact_mut(self.slab_dofs)
+                .zip(slab_x.chunks_exact(self.slab_dofs))
+                .zip(slab_v.chunks_exact(self.slab_dofs));
+            let [z_left, z_right] = &mut self.seat_z;
+            let per_slab = z_left
+                .chunks_exact_mut(seats)
+                .zip(z_right.chunks_exact_mut(seats))
+                .zip(self.seat_lateral.chunks_exact_mut(seats));
+            for (((fs, xs), vs), ((zl, zr), lateral)) in blocks.zip(per_slab) {
+                let (lat, yaw, dlat, dyaw) = rigid(xs, vs);
+                // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i.
+                let rows = fs
                     .iter_mut()
-                    .zip(s1.get_mut(range.clone()).unwrap_or(&mut []))
-                    .zip(s2.get_mut(range.clone()).unwrap_or(&mut []));
-                let locals = self
-                    .seat_z
-                    .get(part.clone())
-                    .unwrap_or(&[])
-                    .iter()
-                    .zip(self.seat_fz.get_mut(part.clone()).unwrap_or(&mut []))
-                    .zip(self.seat_fy.get_mut(part).unwrap_or(&mut []))
-                    .zip(&self.seat_offset);
-                for ((((az, ay), at), ((oz, oy), ot)), (((z, fzo), fyo), offset)) in
-                    rails.zip(outs).zip(locals)
-                {
-                    let y_comb = fp.lateral_stiffness * (lat + offset * yaw)
-                        + fp.lateral_damping * (dlat + offset * dyaw);
-                    let fz = z - norm * az;
-                    let fy = y_comb - norm * ay;
-                    let mt = -(norm * at) - foot * fy;
-                    *oz = fz;
-                    *oy = fy;
-                    *ot = mt;
-                    *fzo = fz;
-                    *fyo = fy;
+                    .zip(&mut self.slab_mode_combination)
+                    .zip(xs.iter().zip(vs))
+                    .zip(&self.slab_modal_stiffness);
+                for (((fe, comb), (q, dq)), kq) in rows {
+                    *fe = -(kq * q + self.slab_modal_damping * dq);
+                    *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
+                }
+                // No plate modes (all above the slab cut-off): the seats do not move (z = 0).
+                seat_sums(
+                    &self.seat_lanes,
+                    &self.slab_mode_combination,
+                    &mut self.seat_sum,
+                );
+                let (sl, sr) = self.seat_sum.split_at(seats.min(self.seat_sum.len()));
+                zl.copy_from_slice(sl.get(..seats).unwrap_or(&[]));
+                zr.copy_from_slice(sr.get(..seats).unwrap_or(&[]));
+                for (e, offset) in lateral.iter_mut().zip(&self.seat_offset) {
+                    *e = kl_pad * (lat + offset * yaw) + cl_pad * (dlat + offset * dyaw);
                 }
             }
-            // Reactions on the slab: −fz at the seats, −fy on Y_s and ψ_s, seat after seat.
-            let mut slab_lateral = 0.0;
-            let mut slab_yaw = 0.0;
-            let seat_forces = self.seat_fz.iter().zip(&self.seat_fy).take(seat_count);
-            let offsets = self.seat_offset.iter().cycle();
-            for ((fz, fy), offset) in seat_forces.zip(offsets) {
-                force_max = force_max.max(fz.abs());
-                slab_lateral -= fy;
-                slab_yaw -= fy * offset;
-            }
-            seat_reactions(
-                &self.seat_rows_padded,
-                self.seat_fz.get(..seat_count).unwrap_or(&[]),
-                force,
-            );
-            for (fe, e) in f_modes.iter_mut().zip(force.iter()) {
-                *fe = *e;
-            }
-            if let [fy, fpsi, ..] = f_rigid {
-                *fy = slab_lateral
-                    - self.slab_lateral_stiffness * lat
-                    - self.slab_lateral_damping * dlat;
-                *fpsi = slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw;
+        }
+        let mut lane_max = [0.0f64; 4];
+        for rail in 0..2 {
+            let ins = [
+                &self.at_support[rail][0][..],
+                &self.at_support[rail][1][..],
+                &self.at_support[rail][2][..],
+                &self.seat_z[rail][..],
+                &self.seat_lateral[..],
+                &self.support_offset[..],
+            ];
+            let [s0, s1, s2] = &mut self.support_force[rail];
+            let outs = [
+                &mut s0[..],
+                &mut s1[..],
+                &mut s2[..],
+                &mut self.seat_fy_offset[rail][..],
+            ];
+            seat_pad_forces(norm, foot, ins, outs, &mut lane_max);
+        }
+        let mut force_max: f64 = 0.0;
+        for m in lane_max {
+            force_max = force_max.max(m);
+        }
+        {
+            let blocks = f_slabs
+                .chunks_exact_mut(self.slab_dofs)
+                .zip(slab_x.chunks_exact(self.slab_dofs))
+                .zip(slab_v.chunks_exact(self.slab_dofs));
+            let [fz_left, fy_left, _] = &self.support_force[0];
+            let [fz_right, fy_right, _] = &self.support_force[1];
+            let [fyo_left, fyo_right] = &self.seat_fy_offset;
+            let per_slab = fz_left
+                .chunks_exact(seats)
+                .zip(fz_right.chunks_exact(seats))
+                .zip(
+                    fy_left
+                        .chunks_exact(seats)
+                        .zip(fy_right.chunks_exact(seats)),
+                )
+                .zip(
+                    fyo_left
+                        .chunks_exact(seats)
+                        .zip(fyo_right.chunks_exact(seats)),
+                );
+            for (((fs, xs), vs), (((fzl, fzr), (fyl, fyr)), (fol, for_))) in blocks.zip(per_slab) {
+                let (lat, yaw, dlat, dyaw) = rigid(xs, vs);
+                let (f_modes, f_rigid) = fs.split_at_mut(nm.min(fs.len()));
+                // Reactions on the slab: −fz at the seats, −fy on Y_s and ψ_s, seat after seat.
+                let mut slab_lateral = 0.0;
+                let mut slab_yaw = 0.0;
+                for (fy, fy_offset) in fyl.iter().chain(fyr).zip(fol.iter().chain(for_)) {
+                    slab_lateral -= fy;
+                    slab_yaw -= fy_offset;
+                }
+                let force = &mut self.slab_force;
+                for (e, f) in force.iter_mut().zip(f_modes.iter()) {
+                    *e = *f;
+                }
+                seat_reactions(&self.seat_rows_padded, fzl, fzr, force);
+                for (fe, e) in f_modes.iter_mut().zip(force.iter()) {
+                    *fe = *e * im_slab[0];
+                }
+                if let [fy, fpsi, ..] = f_rigid {
+                    *fy = (slab_lateral
+                        - self.slab_lateral_stiffness * lat
+                        - self.slab_lateral_damping * dlat)
+                        * im_slab[1];
+                    *fpsi =
+                        (slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw)
+                            * im_slab[2];
+                }
             }
         }
         self.fastener_force_max = force_max;
@@ -1203,36 +1253,64 @@ impl SlabTrack {
             unfold_add(fqv, &load[1], &self.pad_weight, norm);
             unfold_add(fr, &load[2], &self.pad_weight, norm);
         }
-        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`, two loads of
-        // one rail per pass over the modes.
-        if with_loads {
-            let kmax = self.wavenumber.len();
-            for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
-                let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
-                let side = if rail == 0 {
-                    RailSide::Left
-                } else {
-                    RailSide::Right
-                };
-                let mut on_rail = self
-                    .loads
-                    .iter()
-                    .take(self.load_count)
-                    .zip(self.load_modes.chunks_exact(kmax.max(1)))
-                    .filter(|(l, _)| l.rail == side);
-                while let Some((l1, y1)) = on_rail.next() {
-                    match on_rail.next() {
-                        Some((l2, y2)) => {
-                            add_two(fqw, y1, y2, l1.vertical_force, l2.vertical_force);
-                            add_two(fqv, y1, y2, l1.lateral_force, l2.lateral_force);
-                            add_two(fr, y1, y2, l1.roll_moment, l2.roll_moment);
-                        }
-                        None => {
-                            add_two(fqw, y1, y1, l1.vertical_force, 0.0);
-                            add_two(fqv, y1, y1, l1.lateral_force, 0.0);
-                            add_two(fr, y1, y1, l1.roll_moment, 0.0);
-                        }
-                    }
+        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`: two loads of
+        // one rail per pair, two pairs per pass over the modes, the inverse mass in the last.
+        let kmax = self.wavenumber.len();
+        for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
+            let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
+            let side = if rail == 0 {
+                RailSide::Left
+            } else {
+                RailSide::Right
+            };
+            let count = if with_loads { self.load_count } else { 0 };
+            let mut on_rail = self
+                .loads
+                .iter()
+                .take(count)
+                .zip(self.load_modes.chunks_exact(kmax.max(1)))
+                .filter(|(l, _)| l.rail == side)
+                .peekable();
+            let pair = |on_rail: &mut std::iter::Peekable<_>| {
+                let (l1, y1): (&ContactLoad, &[f64]) = on_rail.next()?;
+                Some(match on_rail.next() {
+                    Some((l2, y2)) => (l1, y1, *l2, y2),
+                    None => (
+                        l1,
+                        y1,
+                        ContactLoad {
+                            vertical_force: 0.0,
+                            lateral_force: 0.0,
+                            roll_moment: 0.0,
+                            ..*l1
+                        },
+                        y1,
+                    ),
+                })
+            };
+            let mut scaled = false;
+            while let Some((l1, y1, l2, y2)) = pair(&mut on_rail) {
+                let second = pair(&mut on_rail);
+                let last = on_rail.peek().is_none();
+                let s = |im: f64| if last { im } else { 1.0 };
+                let fields: [(&mut [f64], LoadComponent, f64); 3] = [
+                    (&mut *fqw, |l| l.vertical_force, s(im_rail[0])),
+                    (&mut *fqv, |l| l.lateral_force, s(im_rail[2])),
+                    (&mut *fr, |l| l.roll_moment, s(im_rail[4])),
+                ];
+                for (field, force, im) in fields {
+                    let first = (y1, y2, force(l1), force(&l2));
+                    let next = second.map(|(m1, z1, m2, z2)| (z1, z2, force(m1), force(&m2)));
+                    add_pairs(field, first, next, im);
+                }
+                if last {
+                    scaled = true;
+                    break;
+                }
+            }
+            if scale && !scaled {
+                for (field, im) in [(fqw, im_rail[0]), (fqv, im_rail[2]), (fr, im_rail[4])] {
+                    field.iter_mut().for_each(|e| *e *= im);
                 }
             }
         }
@@ -1748,6 +1826,71 @@ fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64
     out
 }
 
+/// The pad forces at the N supports of one rail, four supports per lane group: `ins` = [rail
+/// values of w, u, θ at the supports (DST-III outputs, unscaled), slab seat sum under each
+/// support, lateral pad combination of the slab under each support, seat offset of each
+/// support], `outs` = [fz, fy, mt, fy·offset]; `lane_max` takes max |fz| per lane (a maximum,
+/// so the grouping does not change it). Per support the operations of the former seat loop.
+#[inline(always)]
+fn seat_pad_forces(
+    norm: f64,
+    foot: f64,
+    ins: [&[f64]; 6],
+    outs: [&mut [f64]; 4],
+    lane_max: &mut [f64; 4],
+) {
+    let [az, ay, at, z, lateral, offset] = ins;
+    let [oz, oy, ot, ofo] = outs;
+    let one = |az: f64, ay: f64, at: f64, z: f64, y_comb: f64, offset: f64| {
+        let fz = z - norm * az;
+        let fy = y_comb - norm * ay;
+        let mt = -(norm * at) - foot * fy;
+        (fz, fy, mt, fy * offset)
+    };
+    let four = |v: &[f64]| -> [f64; 4] { <[f64; 4]>::try_from(v).unwrap_or([0.0; 4]) };
+    let ins4 = az
+        .chunks_exact(4)
+        .zip(ay.chunks_exact(4))
+        .zip(at.chunks_exact(4))
+        .zip(z.chunks_exact(4))
+        .zip(lateral.chunks_exact(4))
+        .zip(offset.chunks_exact(4));
+    let outs4 = oz
+        .chunks_exact_mut(4)
+        .zip(oy.chunks_exact_mut(4))
+        .zip(ot.chunks_exact_mut(4))
+        .zip(ofo.chunks_exact_mut(4));
+    for ((((((vz, vy), vt), vs), vl), vo), (((dz, dy), dt), dfo)) in ins4.zip(outs4) {
+        let (vz, vy, vt, vs, vl, vo) = (four(vz), four(vy), four(vt), four(vs), four(vl), four(vo));
+        let (mut fz, mut fy, mut mt, mut fo) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        for l in 0..4 {
+            (fz[l], fy[l], mt[l], fo[l]) = one(vz[l], vy[l], vt[l], vs[l], vl[l], vo[l]);
+            lane_max[l] = lane_max[l].max(fz[l].abs());
+        }
+        dz.copy_from_slice(&fz);
+        dy.copy_from_slice(&fy);
+        dt.copy_from_slice(&mt);
+        dfo.copy_from_slice(&fo);
+    }
+    // N is a power of two: a remainder only for N = 2.
+    let n = oz.len();
+    for i in 4 * (n / 4)..n {
+        let get = |v: &[f64]| v.get(i).copied().unwrap_or(0.0);
+        let (fz, fy, mt, fo) = one(get(az), get(ay), get(at), get(z), get(lateral), get(offset));
+        for (dst, value) in [
+            (&mut *oz, fz),
+            (&mut *oy, fy),
+            (&mut *ot, mt),
+            (&mut *ofo, fo),
+        ] {
+            if let Some(d) = dst.get_mut(i) {
+                *d = value;
+            }
+        }
+        lane_max[0] = lane_max[0].max(fz.abs());
+    }
+}
+
 /// The seat tables of [`SlabTrack`] from the row-major [seat][mode] values of `seat_count`
 /// seats and `nm` modes: (`seat_lanes`, `seat_rows_padded`, lane groups, padded mode count).
 fn seat_tables(values: &[f64], nm: usize, seat_count: usize) -> (Vec<f64>, Vec<f64>, usize, usize) {
@@ -1814,7 +1957,7 @@ fn seat_sums(lanes: &[f64], comb: &[f64], out: &mut [f64]) {
 /// seat at a time), 32 modes at a time held in registers; `rows` as `seat_rows_padded`,
 /// `force` padded to the same multiple of 32.
 #[inline(always)]
-fn seat_reactions(rows: &[f64], fz: &[f64], force: &mut [f64]) {
+fn seat_reactions(rows: &[f64], fz_left: &[f64], fz_right: &[f64], force: &mut [f64]) {
     let padded = force.len();
     for (g, f32s) in force.chunks_exact_mut(32).enumerate() {
         let mut acc = [[0.0f64; 4]; 8];
@@ -1823,12 +1966,17 @@ fn seat_reactions(rows: &[f64], fz: &[f64], force: &mut [f64]) {
                 *a = *f;
             }
         }
-        for (r, fz) in fz.iter().enumerate() {
-            let start = r * padded + 32 * g;
-            let row = rows.get(start..start + 32).unwrap_or(&[]);
-            for (a, p4) in acc.iter_mut().zip(row.chunks_exact(4)) {
-                for (a, p) in a.iter_mut().zip(p4) {
-                    *a -= p * fz;
+        let fz = fz_left.iter().chain(fz_right);
+        for (row, fz) in rows.chunks_exact(padded.max(1)).zip(fz) {
+            let Some(row) = row
+                .get(32 * g..32 * g + 32)
+                .and_then(|r| <&[f64; 32]>::try_from(r).ok())
+            else {
+                continue;
+            };
+            for (v, a) in acc.iter_mut().enumerate() {
+                for (l, a) in a.iter_mut().enumerate() {
+                    *a -= row[4 * v + l] * fz;
                 }
             }
         }
@@ -1840,11 +1988,30 @@ fn seat_reactions(rows: &[f64], fz: &[f64], force: &mut [f64]) {
     }
 }
 
-/// `f[k] += a·y1[k] + b·y2[k]` over the common length.
+/// Which component of a [`ContactLoad`] loads a field.
+type LoadComponent = fn(&ContactLoad) -> f64;
+
+/// Two wheel loads (mode values y1, y2 and forces a, b) on one field.
+type LoadPair<'a> = (&'a [f64], &'a [f64], f64, f64);
+
+/// One pass of wheel loads over a field: `f[k] = ((f[k] + (a·y1[k] + b·y2[k])) + (c·y3[k] +
+/// d·y4[k]))·s` (the second pair optional): the operations of two successive `add_two` passes
+/// and of the M⁻¹ pass after them (s = 1 leaves the sum unchanged bit for bit).
 #[inline(always)]
-fn add_two(f: &mut [f64], y1: &[f64], y2: &[f64], a: f64, b: f64) {
-    for ((fe, p), q) in f.iter_mut().zip(y1).zip(y2) {
-        *fe += a * p + b * q;
+fn add_pairs(f: &mut [f64], p: LoadPair, q: Option<LoadPair>, s: f64) {
+    let (y1, y2, a, b) = p;
+    match q {
+        Some((y3, y4, c, d)) => {
+            let rows = f.iter_mut().zip(y1.iter().zip(y2)).zip(y3.iter().zip(y4));
+            for ((fe, (p1, p2)), (p3, p4)) in rows {
+                *fe = ((*fe + (a * p1 + b * p2)) + (c * p3 + d * p4)) * s;
+            }
+        }
+        None => {
+            for ((fe, p1), p2) in f.iter_mut().zip(y1).zip(y2) {
+                *fe = (*fe + (a * p1 + b * p2)) * s;
+            }
+        }
     }
 }
 
