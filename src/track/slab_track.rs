@@ -311,7 +311,11 @@ pub struct SlabTrack {
     /// Local position (and rail-independent) for which row i of `load_modes` was last filled by
     /// [`SlabTrack::evaluate_contacts`] (NaN: none), so `set_contact_loads` can reuse it.
     load_modes_at: Vec<f64>,
+    /// Which row of `load_modes` holds the mode values of load i (i itself, or an earlier row
+    /// at the same position).
+    load_modes_row: Vec<usize>,
     point_sine: Vec<f64>,
+    /// Y_k′ at the point of `point_sine` (or, after `evaluate_contacts`, at its last contact).
     point_slope: Vec<f64>,
     /// Local position [m] whose mode values `point_sine`, `point_slope` hold (NaN: none).
     point_at: f64,
@@ -511,6 +515,7 @@ impl SlabTrack {
             seat_lateral: vec![0.0; n],
             support_offset,
             seat_fy_offset: [vec![0.0; n], vec![0.0; n]],
+            load_modes_row: (0..w.max_contacts).collect(),
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
@@ -733,7 +738,9 @@ impl SlabTrack {
         let norm = (2.0 / self.length).sqrt();
         for (i, l) in loads.iter().enumerate() {
             let local = l.position - self.origin;
-            let cached = self.load_modes_at.get(i).copied().unwrap_or(f64::NAN);
+            // Row `load_modes_row[i]` ≤ i holds the modes at `load_modes_at` of that row.
+            let row = self.load_modes_row.get(i).copied().unwrap_or(i);
+            let cached = self.load_modes_at.get(row).copied().unwrap_or(f64::NAN);
             if cached.to_bits() == local.to_bits() {
                 continue;
             }
@@ -742,6 +749,9 @@ impl SlabTrack {
             }
             if let Some(c) = self.load_modes_at.get_mut(i) {
                 *c = local;
+            }
+            if let Some(r) = self.load_modes_row.get_mut(i) {
+                *r = i;
             }
         }
         Ok(())
@@ -794,17 +804,44 @@ impl SlabTrack {
         points: &[(RailSide, f64)],
         out: &mut [RailPointState],
     ) -> Result<(), TrackError> {
+        self.check_len("x", x.len())?;
+        self.check_len("v", v.len())?;
         let kmax = self.wavenumber.len();
+        let norm = (2.0 / self.length).sqrt();
+        // The two rails' contacts of one wheelset share a position: the modes are filled once,
+        // into the first one's row of `load_modes`, which the second one's row index names.
+        let mut previous: Option<(u64, usize)> = None;
         for (i, (&(rail, position), o)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *o = self.rail_at_body(x, v, rail, position)?;
-            let local = position - self.origin;
-            if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
-                row.copy_from_slice(&self.point_sine);
+            let local = self.local(position)?;
+            let row = match previous {
+                Some((bits, row)) if bits == local.to_bits() => row,
+                _ => {
+                    if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
+                        fill_modes(
+                            PI * local / self.length,
+                            norm,
+                            row,
+                            Some((&mut self.point_slope, &self.wavenumber)),
+                        );
+                    }
+                    if let Some(c) = self.load_modes_at.get_mut(i) {
+                        *c = local;
+                    }
+                    i
+                }
+            };
+            previous = Some((local.to_bits(), row));
+            if let Some(r) = self.load_modes_row.get_mut(i) {
+                *r = row;
             }
-            if let Some(c) = self.load_modes_at.get_mut(i) {
-                *c = local;
-            }
+            let y = self
+                .load_modes
+                .get(row * kmax..(row + 1) * kmax)
+                .unwrap_or(&[]);
+            *o = self.rail_state(x, v, rail, y, &self.point_slope);
         }
+        // `point_slope` now belongs to the last contact, not to `point_sine`.
+        self.point_at = f64::NAN;
         Ok(())
     }
 
@@ -849,6 +886,30 @@ impl SlabTrack {
         self.check_len("x", x.len())?;
         self.check_len("v", v.len())?;
         let local = self.local(position)?;
+        // Repeated calls at one position (the two rails of a wheelset) fill the modes once.
+        if self.point_at.to_bits() != local.to_bits() {
+            let norm = (2.0 / self.length).sqrt();
+            fill_modes(
+                PI * local / self.length,
+                norm,
+                &mut self.point_sine,
+                Some((&mut self.point_slope, &self.wavenumber)),
+            );
+            self.point_at = local;
+        }
+        Ok(self.rail_state(x, v, rail, &self.point_sine, &self.point_slope))
+    }
+
+    /// The rail state on `rail` from the mode values `y` = Y_k and `dy` = Y_k′ at the point.
+    #[inline(always)]
+    fn rail_state(
+        &self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        y: &[f64],
+        dy: &[f64],
+    ) -> RailPointState {
         let base = rail.index() * self.rail_dofs;
         let (kv, kl, kt) = (
             self.counts.vertical,
@@ -856,21 +917,6 @@ impl SlabTrack {
             self.counts.torsion,
         );
         let (vq, lq, tq) = (base, base + 2 * kv, base + 2 * kv + 2 * kl);
-        // The two rails' contacts of one wheelset share a position: fill the modes once.
-        if self.point_at.to_bits() != local.to_bits() {
-            let norm = (2.0 / self.length).sqrt();
-            fill_modes(
-                PI * local / self.length,
-                norm,
-                &mut self.point_sine,
-                Some(&mut self.point_slope),
-            );
-            for (slope, a) in self.point_slope.iter_mut().zip(&self.wavenumber) {
-                *slope *= a;
-            }
-            self.point_at = local;
-        }
-        let (y, dy) = (&self.point_sine, &self.point_slope);
         let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
         let (w, dw, sw) = {
             let (q, dq) = field(vq, kv);
@@ -884,7 +930,7 @@ impl SlabTrack {
             let (q, dq) = field(tq, kt);
             (dot(q, y), dot(dq, y))
         };
-        Ok(RailPointState {
+        RailPointState {
             vertical_displacement: w,
             vertical_velocity: dw,
             vertical_slope: sw,
@@ -893,7 +939,7 @@ impl SlabTrack {
             lateral_slope: sl,
             roll_angle: t,
             roll_rate: dt,
-        })
+        }
     }
 
     /// Vertical displacement of the slab surface at absolute `position` [m], lateral `y` [m] for
@@ -1264,11 +1310,16 @@ impl SlabTrack {
                 RailSide::Right
             };
             let count = if with_loads { self.load_count } else { 0 };
+            let (modes, rows) = (&self.load_modes, &self.load_modes_row);
             let mut on_rail = self
                 .loads
                 .iter()
                 .take(count)
-                .zip(self.load_modes.chunks_exact(kmax.max(1)))
+                .enumerate()
+                .map(|(i, l)| {
+                    let r = rows.get(i).copied().unwrap_or(i);
+                    (l, modes.get(r * kmax..(r + 1) * kmax).unwrap_or(&[]))
+                })
                 .filter(|(l, _)| l.rail == side)
                 .peekable();
             let pair = |on_rail: &mut std::iter::Peekable<_>| {
@@ -2100,12 +2151,12 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     sum
 }
 
-/// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)`) for every k, by complex
+/// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)·factor[k]`) for every k, by complex
 /// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
 /// rounding drift stays ~1e-14.
 #[inline(always)]
-fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
+fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<(&mut [f64], &[f64])>) {
     // Lanes m = 0..8 hold mode m + 1: powers of e^{iα} (7 rotations, error ~1e-16 each).
     let (s1, c1) = alpha.sin_cos();
     let mut base_s = [0.0; 8];
@@ -2132,24 +2183,58 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
             *c = co * c8 - so * s8;
         }
     };
+    // Full blocks of 8 (no per-block length test, the lanes stay in registers), then the rest.
+    let full = sine.len() / 8;
+    let (sine_full, sine_rest) = sine.split_at_mut(8 * full);
     match cosine {
-        Some(cosine) => {
-            for (b, (sc, cc)) in sine.chunks_mut(8).zip(cosine.chunks_mut(8)).enumerate() {
+        Some((cosine, factor)) => {
+            let split = (8 * full).min(cosine.len()).min(factor.len());
+            let (cos_full, cos_rest) = cosine.split_at_mut(split);
+            let (factor_full, factor_rest) = factor.split_at(split);
+            let blocks = sine_full.chunks_exact_mut(8).zip(
+                cos_full
+                    .chunks_exact_mut(8)
+                    .zip(factor_full.chunks_exact(8)),
+            );
+            for (b, (sc, (cc, fc))) in blocks.enumerate() {
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
-                copy_lanes(sc, &cur_s);
-                copy_lanes(cc, &cur_c);
+                if let (Ok(sc), Ok(cc), Ok(fc)) = (
+                    <&mut [f64; 8]>::try_from(sc),
+                    <&mut [f64; 8]>::try_from(cc),
+                    <&[f64; 8]>::try_from(fc),
+                ) {
+                    *sc = cur_s;
+                    for m in 0..8 {
+                        cc[m] = cur_c[m] * fc[m];
+                    }
+                }
                 rotate(&mut cur_s, &mut cur_c);
+            }
+            if !sine_rest.is_empty() {
+                if full > 0 && full % 16 == 0 {
+                    reseed(full, &mut cur_s, &mut cur_c);
+                }
+                copy_lanes(sine_rest, &cur_s);
+                for ((e, c), f) in cos_rest.iter_mut().zip(&cur_c).zip(factor_rest) {
+                    *e = c * f;
+                }
             }
         }
         None => {
-            for (b, sc) in sine.chunks_mut(8).enumerate() {
+            for (b, sc) in sine_full.chunks_exact_mut(8).enumerate() {
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
                 copy_lanes(sc, &cur_s);
                 rotate(&mut cur_s, &mut cur_c);
+            }
+            if !sine_rest.is_empty() {
+                if full > 0 && full % 16 == 0 {
+                    reseed(full, &mut cur_s, &mut cur_c);
+                }
+                copy_lanes(sine_rest, &cur_s);
             }
         }
     }
