@@ -63,3 +63,36 @@ pub(super) fn dot3_blocks<'a>(
     }
     [lanes_of(a0), lanes_of(a1), lanes_of(a2)]
 }
+
+/// The block part of the portable `dot` for two vectors against one: per lane m = 0..8 of
+/// each block of 8, a[m] += q[m]·y[m] and b[m] += q̇[m]·y[m] over the first `blocks` blocks,
+/// from zero (lanes 0–3 and 4–7 in two registers each); returns the two lane arrays.
+#[inline]
+#[target_feature(enable = "avx2")]
+pub(super) fn dot2_blocks<'a>(
+    q: &'a [f64],
+    dq: &'a [f64],
+    y: &'a [f64],
+    blocks: usize,
+) -> [[f64; 8]; 2] {
+    let zero = _mm256_setzero_pd();
+    let (mut a_lo, mut a_hi, mut b_lo, mut b_hi) = (zero, zero, zero, zero);
+    let len = 8 * blocks;
+    let part = |s: &'a [f64]| s.get(..len).unwrap_or(&[]).chunks_exact(8);
+    let rows = part(q).zip(part(dq)).zip(part(y));
+    for ((q8, d8), y8) in rows {
+        let (ql, qh) = q8.split_at(4);
+        let (dl, dh) = d8.split_at(4);
+        let (yl, yh) = y8.split_at(4);
+        let (yl, yh) = (load(yl), load(yh));
+        a_lo = _mm256_add_pd(a_lo, _mm256_mul_pd(load(ql), yl));
+        b_lo = _mm256_add_pd(b_lo, _mm256_mul_pd(load(dl), yl));
+        a_hi = _mm256_add_pd(a_hi, _mm256_mul_pd(load(qh), yh));
+        b_hi = _mm256_add_pd(b_hi, _mm256_mul_pd(load(dh), yh));
+    }
+    let join = |lo: __m256d, hi: __m256d| {
+        let (l, h) = (lanes_of(lo), lanes_of(hi));
+        [l[0], l[1], l[2], l[3], h[0], h[1], h[2], h[3]]
+    };
+    [join(a_lo, a_hi), join(b_lo, b_hi)]
+}

@@ -928,7 +928,7 @@ impl SlabTrack {
         };
         let (t, dt) = {
             let (q, dq) = field(tq, kt);
-            (dot(q, y), dot(dq, y))
+            dot2(self.kernel, q, dq, y)
         };
         RailPointState {
             vertical_displacement: w,
@@ -2151,6 +2151,33 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     sum
 }
 
+/// (`dot(q, y)`, `dot(dq, y)`) in one pass over y: the same partial sums (hand-written with
+/// AVX2, `track::avx2::dot2_blocks`), their sum from the `Sum` neutral element, then the rest.
+#[inline(always)]
+fn dot2(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64]) -> (f64, f64) {
+    match kernel {
+        Kernel::Portable => (dot(q, y), dot(dq, y)),
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx2 => {
+            let n = q.len().min(dq.len()).min(y.len());
+            let blocks = n / 8;
+            // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+            let [a, b] = unsafe { super::avx2::dot2_blocks(q, dq, y, blocks) };
+            let (mut sa, mut sb) = (a.iter().sum::<f64>(), b.iter().sum::<f64>());
+            let (rq, rd, ry) = (
+                q.get(8 * blocks..n).unwrap_or(&[]),
+                dq.get(8 * blocks..n).unwrap_or(&[]),
+                y.get(8 * blocks..n).unwrap_or(&[]),
+            );
+            for ((p, d), w) in rq.iter().zip(rd).zip(ry) {
+                sa += p * w;
+                sb += d * w;
+            }
+            (sa, sb)
+        }
+    }
+}
+
 /// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)·factor[k]`) for every k, by complex
 /// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
@@ -2205,10 +2232,12 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<(&mut [f64
                     <&mut [f64; 8]>::try_from(cc),
                     <&[f64; 8]>::try_from(fc),
                 ) {
-                    *sc = cur_s;
+                    let (f, mut c) = (*fc, [0.0; 8]);
                     for m in 0..8 {
-                        cc[m] = cur_c[m] * fc[m];
+                        c[m] = cur_c[m] * f[m];
                     }
+                    *sc = cur_s;
+                    *cc = c;
                 }
                 rotate(&mut cur_s, &mut cur_c);
             }
