@@ -96,3 +96,38 @@ pub(super) fn dot2_blocks<'a>(
     };
     [join(a_lo, a_hi), join(b_lo, b_hi)]
 }
+
+/// The portable `seat_sums`: for each lane group g of four seats (`lanes` = [group][mode][lane],
+/// `comb` the slab's mode combination), per lane eight partial sums over the blocks of eight
+/// modes, their sum from the `Sum` neutral element in order, then the remaining modes, into
+/// `out[4g..4g + 4]`: the same operations in the same order as the portable loop
+/// (bit-identical).
+#[inline]
+#[target_feature(enable = "avx2")]
+pub(super) fn seat_sums(lanes: &[f64], comb: &[f64], neutral: f64, out: &mut [f64]) {
+    let nm = comb.len();
+    let full = nm / 8;
+    let (comb_blocks, comb_rest) = comb.split_at(8 * full);
+    for (group, o) in lanes
+        .chunks_exact(4 * nm.max(1))
+        .zip(out.chunks_exact_mut(4))
+    {
+        let mut acc = [_mm256_setzero_pd(); 8];
+        let (blocks, rest) = group.split_at(32 * full);
+        for (b8, c8) in blocks.chunks_exact(32).zip(comb_blocks.chunks_exact(8)) {
+            for ((a, b4), c) in acc.iter_mut().zip(b8.chunks_exact(4)).zip(c8) {
+                *a = _mm256_add_pd(*a, _mm256_mul_pd(load(b4), _mm256_set1_pd(*c)));
+            }
+        }
+        let mut sum = _mm256_set1_pd(neutral);
+        for a in acc {
+            sum = _mm256_add_pd(sum, a);
+        }
+        for (b4, c) in rest.chunks_exact(4).zip(comb_rest) {
+            sum = _mm256_add_pd(sum, _mm256_mul_pd(load(b4), _mm256_set1_pd(*c)));
+        }
+        if let Ok(o) = <&mut [f64; 4]>::try_from(o) {
+            *o = lanes_of(sum);
+        }
+    }
+}

@@ -1193,6 +1193,7 @@ impl SlabTrack {
                 }
                 // No plate modes (all above the slab cut-off): the seats do not move (z = 0).
                 seat_sums(
+                    self.kernel,
                     &self.seat_lanes,
                     &self.slab_mode_combination,
                     &mut self.seat_sum,
@@ -1969,10 +1970,16 @@ fn seat_tables(values: &[f64], nm: usize, seat_count: usize) -> (Vec<f64>, Vec<f
 /// result is bit-identical to `dot(row_r, comb)` while the lanes are contiguous in memory
 /// (`lanes` as `seat_lanes`: [group][mode][lane]).
 #[inline(always)]
-fn seat_sums(lanes: &[f64], comb: &[f64], out: &mut [f64]) {
+fn seat_sums(kernel: Kernel, lanes: &[f64], comb: &[f64], out: &mut [f64]) {
     let nm = comb.len();
     let neutral: f64 = std::iter::empty::<&f64>().sum();
     let full = nm / 8;
+    #[cfg(target_arch = "x86_64")]
+    if kernel == Kernel::Avx2 && nm > 0 {
+        // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+        unsafe { super::avx2::seat_sums(lanes, comb, neutral, out) };
+        return;
+    }
     for (g, o) in out.chunks_exact_mut(4).enumerate() {
         let group = lanes.get(g * 4 * nm..(g + 1) * 4 * nm).unwrap_or(&[]);
         let (blocks, rest) = group.split_at(4 * 8 * full.min(group.len() / 32));
