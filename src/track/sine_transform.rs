@@ -49,7 +49,11 @@ pub struct SineTransform {
     /// Twiddles of every radix-2 stage of half-length h ≥ 4, stage after stage: e^{−iπ·m/h},
     /// m = 0..h (contiguous per stage, so the butterfly loops need no strided gather).
     stage_twiddle: Vec<Complex>,
-    /// The index pairs (i, j), i < j, that the bit-reversal permutation swaps.
+    /// The bit-reversed index of each index: the DST-II packing writes element m to
+    /// `work[bit_reverse[m]]`, so its FFT starts from the permuted input without a swap pass.
+    bit_reverse: Vec<usize>,
+    /// The index pairs (i, j), i < j, that the bit-reversal permutation swaps (the DST-III's
+    /// vectorised pre-twiddle loop writes in natural order).
     swaps: Vec<(usize, usize)>,
     /// e^{−iπ·m/(2N)}, m = 0..N (Makhoul's quarter-wave twiddles).
     quarter: Vec<Complex>,
@@ -78,8 +82,13 @@ impl SineTransform {
             half *= 2;
         }
         let bits = n.trailing_zeros();
-        let swaps = (0..n)
-            .map(|i| (i, i.reverse_bits() >> (usize::BITS - bits)))
+        let bit_reverse: Vec<usize> = (0..n)
+            .map(|i| i.reverse_bits() >> (usize::BITS - bits))
+            .collect();
+        let swaps = bit_reverse
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| (i, j))
             .filter(|(i, j)| i < j)
             .collect();
         let quarter = (0..=n)
@@ -91,6 +100,7 @@ impl SineTransform {
         Ok(Self {
             n,
             stage_twiddle,
+            bit_reverse,
             swaps,
             quarter,
             work: vec![Complex::default(); n],
@@ -108,7 +118,8 @@ impl SineTransform {
         false
     }
 
-    /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N}, unscaled).
+    /// In-place radix-2 FFT of `work` (forward: e^{−2πi·km/N}; `inverse`: e^{+2πi·km/N},
+    /// unscaled), after the bit-reversal `swaps` (none when `work` is already permuted).
     /// The first two stages (twiddles 1 and ∓i) are written out; the others run over contiguous
     /// per-stage twiddles, with split slices instead of indexed access.
     #[inline(always)]
@@ -187,25 +198,24 @@ impl SineTransform {
     ) -> Result<(), TrackError> {
         self.check([xa.len(), xb.len(), out_a.len(), out_b.len()])?;
         let n = self.n;
-        // y_j = (−1)^j·x_j, Makhoul order: v_p = y_{2p}, v_{N−1−p} = y_{2p+1}.
+        // y_j = (−1)^j·x_j, Makhoul order: v_p = y_{2p}, v_{N−1−p} = y_{2p+1}, each stored at
+        // its bit-reversed index.
         {
-            let (front, back) = self.work.split_at_mut(n / 2);
+            let (front, back) = self.bit_reverse.split_at(n / 2);
+            let work = &mut self.work;
             let pairs = xa.chunks_exact(2).zip(xb.chunks_exact(2));
-            for ((w_even, w_odd), (a, b)) in front.iter_mut().zip(back.iter_mut().rev()).zip(pairs)
-            {
+            for ((&i_even, &i_odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(pairs) {
                 if let ([ae, ao], [be, bo]) = (a, b) {
-                    *w_even = Complex::new(*ae, *be);
-                    *w_odd = Complex::new(-ao, -bo);
+                    if let Some(w) = work.get_mut(i_even) {
+                        *w = Complex::new(*ae, *be);
+                    }
+                    if let Some(w) = work.get_mut(i_odd) {
+                        *w = Complex::new(-ao, -bo);
+                    }
                 }
             }
         }
-        Self::fft(
-            &mut self.work,
-            &self.stage_twiddle,
-            &self.swaps,
-            false,
-            self.kernel,
-        );
+        Self::fft(&mut self.work, &self.stage_twiddle, &[], false, self.kernel);
         // Separate the two real spectra and apply the quarter-wave twiddle: X_m = Re(e^{−iπm/2N}·V_m),
         // stored at DST-II index k = N − m, i.e. out[N − 1 − m].
         let work = &self.work;
