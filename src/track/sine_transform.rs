@@ -158,21 +158,11 @@ impl SineTransform {
                 *b1 = x1.sub(t1);
             }
         }
-        let mut half = 4;
-        let mut offset = 0;
-        while half < n {
-            let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
-            for block in work.chunks_exact_mut(2 * half) {
-                let (lo, hi) = block.split_at_mut(half);
-                match kernel {
-                    Kernel::Portable => butterflies(lo, hi, twiddle, sign),
-                    // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
-                    #[cfg(target_arch = "x86_64")]
-                    Kernel::Avx2 => unsafe { butterflies_avx2(lo, hi, twiddle, sign) },
-                }
-            }
-            offset += half;
-            half *= 2;
+        match kernel {
+            Kernel::Portable => later_stages(work, stage_twiddle, sign),
+            // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { later_stages_avx2(work, stage_twiddle, sign) },
         }
     }
 
@@ -202,7 +192,7 @@ impl SineTransform {
         // its bit-reversed index.
         {
             let (front, back) = self.bit_reverse.split_at(n / 2);
-            let work = &mut self.work;
+            let work = self.work.as_mut_slice();
             let pairs = xa.chunks_exact(2).zip(xb.chunks_exact(2));
             for ((&i_even, &i_odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(pairs) {
                 if let ([ae, ao], [be, bo]) = (a, b) {
@@ -316,6 +306,42 @@ impl SineTransform {
             }
         }
         Ok(())
+    }
+}
+
+/// The radix-2 stages of half-length h ≥ 4, each over its blocks of 2h.
+#[inline(always)]
+fn later_stages(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
+    let n = work.len();
+    let mut half = 4;
+    let mut offset = 0;
+    while half < n {
+        let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
+        for block in work.chunks_exact_mut(2 * half) {
+            let (lo, hi) = block.split_at_mut(half);
+            butterflies(lo, hi, twiddle, sign);
+        }
+        offset += half;
+        half *= 2;
+    }
+}
+
+/// [`later_stages`] with the AVX2 butterflies (one call per transform, so the butterfly loop is
+/// inlined in every block).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn later_stages_avx2(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
+    let n = work.len();
+    let mut half = 4;
+    let mut offset = 0;
+    while half < n {
+        let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
+        for block in work.chunks_exact_mut(2 * half) {
+            let (lo, hi) = block.split_at_mut(half);
+            butterflies_avx2(lo, hi, twiddle, sign);
+        }
+        offset += half;
+        half *= 2;
     }
 }
 
