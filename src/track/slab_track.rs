@@ -1256,9 +1256,11 @@ impl SlabTrack {
                 // Reactions on the slab: −fz at the seats, −fy on Y_s and ψ_s, seat after seat.
                 let mut slab_lateral = 0.0;
                 let mut slab_yaw = 0.0;
-                for (fy, fy_offset) in fyl.iter().chain(fyr).zip(fol.iter().chain(for_)) {
-                    slab_lateral -= fy;
-                    slab_yaw -= fy_offset;
+                for (fy, fo) in [(fyl, fol), (fyr, for_)] {
+                    for (fy, fy_offset) in fy.iter().zip(fo) {
+                        slab_lateral -= fy;
+                        slab_yaw -= fy_offset;
+                    }
                 }
                 let force = &mut self.slab_force;
                 for (e, f) in force.iter_mut().zip(f_modes.iter()) {
@@ -2024,17 +2026,20 @@ fn seat_reactions(rows: &[f64], fz_left: &[f64], fz_right: &[f64], force: &mut [
                 *a = *f;
             }
         }
-        let fz = fz_left.iter().chain(fz_right);
-        for (row, fz) in rows.chunks_exact(padded.max(1)).zip(fz) {
-            let Some(row) = row
-                .get(32 * g..32 * g + 32)
-                .and_then(|r| <&[f64; 32]>::try_from(r).ok())
-            else {
-                continue;
-            };
-            for (v, a) in acc.iter_mut().enumerate() {
-                for (l, a) in a.iter_mut().enumerate() {
-                    *a -= row[4 * v + l] * fz;
+        let split = (fz_left.len() * padded).min(rows.len());
+        let (rows_left, rows_right) = rows.split_at(split);
+        for (rows, fz) in [(rows_left, fz_left), (rows_right, fz_right)] {
+            for (row, fz) in rows.chunks_exact(padded.max(1)).zip(fz) {
+                let Some(row) = row
+                    .get(32 * g..32 * g + 32)
+                    .and_then(|r| <&[f64; 32]>::try_from(r).ok())
+                else {
+                    continue;
+                };
+                for (v, a) in acc.iter_mut().enumerate() {
+                    for (l, a) in a.iter_mut().enumerate() {
+                        *a -= row[4 * v + l] * fz;
+                    }
                 }
             }
         }
