@@ -49,9 +49,9 @@ pub struct SineTransform {
     /// Twiddles of every radix-2 stage of half-length h ≥ 4, stage after stage: e^{−iπ·m/h},
     /// m = 0..h (contiguous per stage, so the butterfly loops need no strided gather).
     stage_twiddle: Vec<Complex>,
-    /// The bit-reversed index of each index: the DST-II packing writes element m to
-    /// `work[bit_reverse[m]]`, so its FFT starts from the permuted input without a swap pass.
-    bit_reverse: Vec<usize>,
+    /// For p = 0..N/2: the bit-reversed indices of p and N−1−p, where the DST-II packing puts
+    /// y_{2p} and y_{2p+1}, so its FFT starts from the permuted input without a swap pass.
+    pack_index: Vec<[usize; 2]>,
     /// The index pairs (i, j), i < j, that the bit-reversal permutation swaps (the DST-III's
     /// vectorised pre-twiddle loop writes in natural order).
     swaps: Vec<(usize, usize)>,
@@ -85,6 +85,9 @@ impl SineTransform {
         let bit_reverse: Vec<usize> = (0..n)
             .map(|i| i.reverse_bits() >> (usize::BITS - bits))
             .collect();
+        let pack_index = (0..n / 2)
+            .map(|p| [bit_reverse[p], bit_reverse[n - 1 - p]])
+            .collect();
         let swaps = bit_reverse
             .iter()
             .enumerate()
@@ -100,7 +103,7 @@ impl SineTransform {
         Ok(Self {
             n,
             stage_twiddle,
-            bit_reverse,
+            pack_index,
             swaps,
             quarter,
             work: vec![Complex::default(); n],
@@ -191,10 +194,9 @@ impl SineTransform {
         // y_j = (−1)^j·x_j, Makhoul order: v_p = y_{2p}, v_{N−1−p} = y_{2p+1}, each stored at
         // its bit-reversed index.
         {
-            let (front, back) = self.bit_reverse.split_at(n / 2);
             let work = self.work.as_mut_slice();
             let pairs = xa.chunks_exact(2).zip(xb.chunks_exact(2));
-            for ((&i_even, &i_odd), (a, b)) in front.iter().zip(back.iter().rev()).zip(pairs) {
+            for (&[i_even, i_odd], (a, b)) in self.pack_index.iter().zip(pairs) {
                 if let ([ae, ao], [be, bo]) = (a, b) {
                     if let Some(w) = work.get_mut(i_even) {
                         *w = Complex::new(*ae, *be);
