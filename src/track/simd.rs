@@ -8,12 +8,15 @@
 //! `#[target_feature(enable = "avx2")]` one, where the compiler vectorises the same loops four
 //! lanes wide instead of two. Rust never contracts a·b + c into a fused multiply–add or
 //! reassociates floating-point operations, so both versions perform the same IEEE-754
-//! operations in the same order. Two loops that the compiler vectorised badly (it paired
-//! unrelated sums instead of lanes) have hand-written twins with the same per-lane operation
-//! order: the contact sums (`track::avx2::dot3_blocks`) and the FFT butterflies
-//! (`sine_transform::butterflies_avx2`). No FMA is used anywhere, so every result is
-//! bit-identical to the portable build (tested: `avx2_and_portable_kernels_agree_bit_for_bit`;
-//! the Zhai predictor in `integrator::zhai` follows the same scheme).
+//! operations in the same order. The loops that the compiler vectorised badly (it paired
+//! unrelated sums instead of lanes, or split one accumulator across registers) have
+//! hand-written twins with the same per-lane operation order: the contact sums
+//! (`track::avx2::dot3_blocks`, `dot2_blocks`), the slab seat sums (`track::avx2::seat_sums`)
+//! and the FFT butterflies (`sine_transform::butterflies_avx2`, run for all stages of a
+//! transform inside one AVX2 function so that it is inlined). No FMA is used anywhere, so
+//! every result is bit-identical to the portable build (tested:
+//! `avx2_and_portable_kernels_agree_bit_for_bit`; the Zhai predictor in `integrator::zhai`
+//! follows the same scheme).
 
 /// A compiled version of the hot loops.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -68,26 +68,33 @@
 //! at 300 km/h, `accelerations`), as callgrind instruction counts, which do not move with
 //! machine load (`VTCD_BENCH_PART=default VTCD_BENCH_CONFIG=N,floor,cutoff valgrind
 //! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000;
-//! the configuration's floor applies to all three field groups), on an AVX2 CPU:
+//! the configuration's floor applies to all three field groups), on an AVX2 CPU, this round
+//! against the previous one (same binary recipe, same session):
 //!
-//! | N (L)         | 2 kHz only (1.5/support) | 2.5/support | 4.5/support | 3 kHz only |
-//! |---------------|--------------------------|-------------|-------------|------------|
-//! | 64 (40.3 m)   | 107 k                    | 113 k       | 139 k       | 122 k      |
-//! | 128 (80.5 m)  | 201 k                    | 212 k       | 263 k       | 230 k      |
-//! | 256 (161 m)   | 392 k                    | 415 k       | 582 k       | 526 k      |
+//! | N (L)         | 2 kHz only (1.5/support) | 4.5/support        |
+//! |---------------|--------------------------|--------------------|
+//! | 64 (40.3 m)   | 78.0 k (was 107 k)       | 107.0 k (was 139 k) |
+//! | 128 (80.5 m)  |                          | 199.7 k (was 263 k) |
+//! | 256 (161 m)   |                          | 388.3 k (was 582 k) |
 //!
-//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **135 k** (the
-//! previous code at the same default with 4.5 in every field: 288 k; at N = 64 with 2 kHz only
-//! 189 k, at N = 128 and 256 with 4.5: 516 k and 1102 k, measured in the same session). Where
-//! it went: the lateral floor 3.5 (−4 k), AVX2 builds of the hot loops chosen at run time
-//! ([`super::simd`]: the rail force, pad and wheel-load loops, the fold/unfold, the Zhai
-//! predictor and M⁻¹; hand-written for the contact sums and the FFT butterflies, which the
-//! compiler does not vectorise lane-wise), and DST pre-/post-twiddle loops without per-element
-//! branches; every AVX2 result is bit-identical to the portable build (tested), which any
-//! other x86-64 runs. Of the default's 135 k: `accelerations` 66 % (the transforms with their
-//! packing ≈ 12 %, slab seats ≈ 14 %, the rest the rail forces, pad combinations, fold/unfold
-//! and wheel loads), `evaluate_contacts` 23 %, the Zhai predictor 11 %. A window shift (O(K²),
-//! about 2 ms) comes every 6038 substeps at 300 km/h.
+//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **103.1 k** (134.5 k
+//! before this round, 288 k before the one before); the track alone runs 8.35 µs per substep
+//! against 10.0 µs before (best of 20 runs of 2000 substeps, `VTCD_BENCH_PART=default
+//! VTCD_BENCH_REPEAT=20`, both binaries alternated). Of the 103.1 k: `accelerations` 62 % (the
+//! transforms with their packing ≈ 15 %, the slab seats ≈ 11 %, the rest the rail forces, pad
+//! combinations, fold/unfold and the wheel loads), `evaluate_contacts` 23 %, the Zhai predictor
+//! 14 %. A window shift (O(K²), about 2 ms) comes every 6038 substeps at 300 km/h.
+//!
+//! Where the time went, all bit-identical to the portable build and to the previous code:
+//! AVX2 builds of the hot loops chosen at run time ([`super::simd`]; hand-written where the
+//! compiler does not vectorise lane-wise: the contact sums, the slab seat sums, the FFT
+//! butterflies); the slab seats four to a lane group (seat sums from a [group][mode][lane]
+//! table, the pad forces of all N supports of a rail in one pass, the reactions 32 modes at a
+//! time in registers); the wheel loads two pairs per pass with M⁻¹ applied at each entry's last
+//! write (no separate M⁻¹ pass); the modes at a wheelset's position filled once, straight into
+//! the load row both rails use, with the slope factor applied as they are stored; the torsion
+//! sums of q and q̇ in one pass; the DST-II packing at bit-reversed indices (no swap pass) and
+//! the butterfly stages in one AVX2 call per transform.
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};

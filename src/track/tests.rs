@@ -1935,3 +1935,117 @@ fn lateral_and_torsion_floors_are_validated_and_default_when_missing() {
     assert_eq!(restored.lateral_modes_per_support, 3.5);
     assert_eq!(restored.torsion_modes_per_support, 4.5);
 }
+
+/// The AVX2 kernels against the portable ones where their remainder paths run: mode counts
+/// that are not multiples of 4 or 8 (K_v/K_l/K_t = 97/136/197 at the 2 kHz cut-off alone), 52
+/// slab modes (more than one group of 32 in the seat reactions), and one wheelset whose two
+/// contacts are 1 mm apart (no shared mode row). Oracle: the portable build, bit for bit.
+#[test]
+fn avx2_and_portable_kernels_agree_bit_for_bit_at_odd_sizes() {
+    use super::simd::Kernel;
+    let mut params = TrackParams::default();
+    params.window.modes_per_support = 0.0;
+    params.window.lateral_modes_per_support = 0.0;
+    params.window.torsion_modes_per_support = 0.0;
+    params.slab.cutoff_frequency = 1100.0;
+    let mut portable = SlabTrack::new(&params, 0.0).unwrap();
+    let c = portable.mode_counts();
+    assert_eq!((c.vertical % 4, c.torsion % 8), (1, 5), "{c:?}");
+    assert!(c.slab > 32, "{c:?}");
+    let n = portable.dof_count();
+    let x: Vec<f64> = (0..n)
+        .map(|i| 1e-6 * ((0.53 * i as f64).sin() - 0.2))
+        .collect();
+    let v: Vec<f64> = (0..n).map(|i| 1e-4 * (0.77 * i as f64).cos()).collect();
+    let centre = 0.5 * portable.window_length() - 0.7;
+    let points: Vec<(RailSide, f64)> = [-10.0, -7.5, 7.5, 10.0]
+        .iter()
+        .enumerate()
+        .flat_map(|(k, o)| {
+            let apart = if k == 1 { 1e-3 } else { 0.0 };
+            [
+                (RailSide::Left, centre + o),
+                (RailSide::Right, centre + o + apart),
+            ]
+        })
+        .collect();
+    let run = |track: &mut SlabTrack| {
+        let mut states = vec![RailPointState::default(); points.len()];
+        track
+            .evaluate_contacts(&x, &v, &points, &mut states)
+            .unwrap();
+        let loads: Vec<ContactLoad> = points
+            .iter()
+            .zip(&states)
+            .map(|(&(rail, position), s)| ContactLoad {
+                rail,
+                position,
+                vertical_force: 60e3 - 1e9 * s.vertical_displacement,
+                lateral_force: -4e3 + 1e8 * s.lateral_displacement,
+                roll_moment: 200.0 - 1e6 * s.roll_angle,
+            })
+            .collect();
+        // Seven loads: one rail gets an odd number (a single load in its last pass).
+        track.set_contact_loads(&loads[..7]).unwrap();
+        let mut a = vec![0.0; n];
+        track.accelerations(0.0, &x, &v, &mut a).unwrap();
+        (states, a, track.fastener_force_max())
+    };
+    let mut fast = portable.clone();
+    portable.set_kernel(Kernel::Portable);
+    let (s0, a0, f0) = run(&mut portable);
+    assert!(a0.iter().all(|a| a.is_finite()) && f0 > 0.0);
+    if Kernel::detect() == Kernel::Portable {
+        println!("no AVX2 on this CPU: only the portable kernel ran");
+        return;
+    }
+    fast.set_kernel(Kernel::detect());
+    let (s1, a1, f1) = run(&mut fast);
+    assert_eq!(f0.to_bits(), f1.to_bits());
+    for (p, q) in s0.iter().zip(&s1) {
+        assert_eq!(format!("{p:?}"), format!("{q:?}"));
+    }
+    let differing = a0
+        .iter()
+        .zip(&a1)
+        .filter(|(p, q)| p.to_bits() != q.to_bits())
+        .count();
+    assert_eq!(differing, 0, "{differing} of {n} accelerations differ");
+}
+
+/// `evaluate_contacts` lets the second contact of a wheelset use the first one's mode row; a
+/// following `set_contact_loads` whose first load moved elsewhere must not hand the second load
+/// the moved row. Oracle: a fresh track that never saw the contacts, bit for bit.
+#[test]
+fn shared_mode_rows_survive_a_moved_first_load() {
+    let mut seen = SlabTrack::new(&TrackParams::default(), 0.0).unwrap();
+    let mut fresh = seen.clone();
+    let n = seen.dof_count();
+    let x: Vec<f64> = (0..n).map(|i| 1e-6 * (0.29 * i as f64).sin()).collect();
+    let v = vec![0.0; n];
+    let at = 0.5 * seen.window_length();
+    let points = [(RailSide::Left, at), (RailSide::Right, at)];
+    let mut states = [RailPointState::default(); 2];
+    seen.evaluate_contacts(&x, &v, &points, &mut states)
+        .unwrap();
+    let load = |rail, position| ContactLoad {
+        rail,
+        position,
+        vertical_force: 70e3,
+        lateral_force: 3e3,
+        roll_moment: 100.0,
+    };
+    let loads = [load(RailSide::Left, at + 1.3), load(RailSide::Right, at)];
+    let mut a_seen = vec![0.0; n];
+    let mut a_fresh = vec![0.0; n];
+    seen.set_contact_loads(&loads).unwrap();
+    seen.accelerations(0.0, &x, &v, &mut a_seen).unwrap();
+    fresh.set_contact_loads(&loads).unwrap();
+    fresh.accelerations(0.0, &x, &v, &mut a_fresh).unwrap();
+    let differing = a_seen
+        .iter()
+        .zip(&a_fresh)
+        .filter(|(p, q)| p.to_bits() != q.to_bits())
+        .count();
+    assert_eq!(differing, 0, "{differing} of {n} accelerations differ");
+}
