@@ -68,26 +68,33 @@
 //! at 300 km/h, `accelerations`), as callgrind instruction counts, which do not move with
 //! machine load (`VTCD_BENCH_PART=default VTCD_BENCH_CONFIG=N,floor,cutoff valgrind
 //! --tool=callgrind target/release/deps/slab_track-*`, ZhaiIntegrator::step inclusive / 4000;
-//! the configuration's floor applies to all three field groups), on an AVX2 CPU:
+//! the configuration's floor applies to all three field groups), on an AVX2 CPU, this round
+//! against the previous one (same binary recipe, same session):
 //!
-//! | N (L)         | 2 kHz only (1.5/support) | 2.5/support | 4.5/support | 3 kHz only |
-//! |---------------|--------------------------|-------------|-------------|------------|
-//! | 64 (40.3 m)   | 107 k                    | 113 k       | 139 k       | 122 k      |
-//! | 128 (80.5 m)  | 201 k                    | 212 k       | 263 k       | 230 k      |
-//! | 256 (161 m)   | 392 k                    | 415 k       | 582 k       | 526 k      |
+//! | N (L)         | 2 kHz only (1.5/support) | 4.5/support        |
+//! |---------------|--------------------------|--------------------|
+//! | 64 (40.3 m)   | 78.0 k (was 107 k)       | 107.0 k (was 139 k) |
+//! | 128 (80.5 m)  |                          | 199.7 k (was 263 k) |
+//! | 256 (161 m)   |                          | 388.3 k (was 582 k) |
 //!
-//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **135 k** (the
-//! previous code at the same default with 4.5 in every field: 288 k; at N = 64 with 2 kHz only
-//! 189 k, at N = 128 and 256 with 4.5: 516 k and 1102 k, measured in the same session). Where
-//! it went: the lateral floor 3.5 (−4 k), AVX2 builds of the hot loops chosen at run time
-//! ([`super::simd`]: the rail force, pad and wheel-load loops, the fold/unfold, the Zhai
-//! predictor and M⁻¹; hand-written for the contact sums and the FFT butterflies, which the
-//! compiler does not vectorise lane-wise), and DST pre-/post-twiddle loops without per-element
-//! branches; every AVX2 result is bit-identical to the portable build (tested), which any
-//! other x86-64 runs. Of the default's 135 k: `accelerations` 66 % (the transforms with their
-//! packing ≈ 12 %, slab seats ≈ 14 %, the rest the rail forces, pad combinations, fold/unfold
-//! and wheel loads), `evaluate_contacts` 23 %, the Zhai predictor 11 %. A window shift (O(K²),
-//! about 2 ms) comes every 6038 substeps at 300 km/h.
+//! The default (N = 64; floors 4.5 vertical, 3.5 lateral, 4.5 torsion): **103.1 k** (134.5 k
+//! before this round, 288 k before the one before); the track alone runs 8.35 µs per substep
+//! against 10.0 µs before (best of 20 runs of 2000 substeps, `VTCD_BENCH_PART=default
+//! VTCD_BENCH_REPEAT=20`, both binaries alternated). Of the 103.1 k: `accelerations` 62 % (the
+//! transforms with their packing ≈ 15 %, the slab seats ≈ 11 %, the rest the rail forces, pad
+//! combinations, fold/unfold and the wheel loads), `evaluate_contacts` 23 %, the Zhai predictor
+//! 14 %. A window shift (O(K²), about 2 ms) comes every 6038 substeps at 300 km/h.
+//!
+//! Where the time went, all bit-identical to the portable build and to the previous code:
+//! AVX2 builds of the hot loops chosen at run time ([`super::simd`]; hand-written where the
+//! compiler does not vectorise lane-wise: the contact sums, the slab seat sums, the FFT
+//! butterflies); the slab seats four to a lane group (seat sums from a [group][mode][lane]
+//! table, the pad forces of all N supports of a rail in one pass, the reactions 32 modes at a
+//! time in registers); the wheel loads two pairs per pass with M⁻¹ applied at each entry's last
+//! write (no separate M⁻¹ pass); the modes at a wheelset's position filled once, straight into
+//! the load row both rails use, with the slope factor applied as they are stored; the torsion
+//! sums of q and q̇ in one pass; the DST-II packing at bit-reversed indices (no swap pass) and
+//! the butterfly stages in one AVX2 call per transform.
 
 use super::params::TrackParams;
 use super::rail::{TimoshenkoBending, Torsion};
@@ -288,12 +295,34 @@ pub struct SlabTrack {
     shift_rhs: Vec<f64>,
     /// k_v·c_i + c_v·ċ_i of one slab's modes.
     slab_mode_combination: Vec<f64>,
+    /// The slab's seat mode values regrouped four seats to a lane group for [`seat_sums`]:
+    /// [group][mode][lane], seat r = 4·group + lane (rail-major, zero past the last seat).
+    seat_lanes: Vec<f64>,
+    /// The seat mode values row-major [seat][mode] with each row zero-padded to a multiple of
+    /// 32 modes, for [`seat_reactions`].
+    seat_rows_padded: Vec<f64>,
+    /// One slab's plate-mode forces, padded like a row of `seat_rows_padded`.
+    slab_force: Vec<f64>,
+    /// One slab's seat sums Σ_i φ_i·(k_v·c_i + c_v·ċ_i) (a multiple of 4 long, rail-major).
+    seat_sum: Vec<f64>,
+    /// The seat sum under each support of each rail [rail][support].
+    seat_z: [Vec<f64>; 2],
+    /// k_l·(Y_s + e_j·ψ_s) + c_l·(Ẏ_s + e_j·ψ̇_s) under each support (the same for both rails).
+    seat_lateral: Vec<f64>,
+    /// Seat offset e_j from its slab's centre of each support [m].
+    support_offset: Vec<f64>,
+    /// fy·e_j at each support of each rail.
+    seat_fy_offset: [Vec<f64>; 2],
     /// Y_k at each stored contact load, row-major [load][mode].
     load_modes: Vec<f64>,
     /// Local position (and rail-independent) for which row i of `load_modes` was last filled by
     /// [`SlabTrack::evaluate_contacts`] (NaN: none), so `set_contact_loads` can reuse it.
     load_modes_at: Vec<f64>,
+    /// Which row of `load_modes` holds the mode values of load i (i itself, or an earlier row
+    /// at the same position).
+    load_modes_row: Vec<usize>,
     point_sine: Vec<f64>,
+    /// Y_k′ at the point of `point_sine` (or, after `evaluate_contacts`, at its last contact).
     point_slope: Vec<f64>,
     /// Local position [m] whose mode values `point_sine`, `point_slope` hold (NaN: none).
     point_at: f64,
@@ -380,7 +409,7 @@ impl SlabTrack {
         let seat_x: Vec<f64> = (0..seats)
             .map(|j| (j as f64 + 0.5) * spacing - overhang)
             .collect();
-        let seat_offset = seat_x.iter().map(|x| x - 0.5 * s.length).collect();
+        let seat_offset: Vec<f64> = seat_x.iter().map(|x| x - 0.5 * s.length).collect();
         let slab_modes = SlabModes::new(
             &PlateSpec {
                 length: s.length,
@@ -419,6 +448,11 @@ impl SlabTrack {
             mass.push(slab_yaw_inertia);
         }
         let width2 = r.foot_width * r.foot_width / 12.0;
+        let support_offset: Vec<f64> = (0..n)
+            .map(|j| seat_offset.get(j % seats).copied().unwrap_or(0.0))
+            .collect();
+        let (seat_lanes, seat_rows_padded, seat_groups, padded_modes) =
+            seat_tables(&slab_modes.seat_values, slab_modes.count, 2 * seats);
         let counts = ModeCounts {
             vertical: kv,
             lateral: kl,
@@ -480,6 +514,15 @@ impl SlabTrack {
             load_modes: vec![0.0; w.max_contacts * kmax],
             load_modes_at: vec![f64::NAN; w.max_contacts],
             slab_mode_combination: vec![0.0; counts.slab],
+            seat_lanes,
+            seat_rows_padded,
+            slab_force: vec![0.0; padded_modes],
+            seat_sum: vec![0.0; 4 * seat_groups],
+            seat_z: [vec![0.0; n], vec![0.0; n]],
+            seat_lateral: vec![0.0; n],
+            support_offset,
+            seat_fy_offset: [vec![0.0; n], vec![0.0; n]],
+            load_modes_row: (0..w.max_contacts).collect(),
             point_sine: vec![0.0; kmax],
             point_slope: vec![0.0; kmax],
             point_at: f64::NAN,
@@ -702,7 +745,9 @@ impl SlabTrack {
         let norm = (2.0 / self.length).sqrt();
         for (i, l) in loads.iter().enumerate() {
             let local = l.position - self.origin;
-            let cached = self.load_modes_at.get(i).copied().unwrap_or(f64::NAN);
+            // Row `load_modes_row[i]` ≤ i holds the modes at `load_modes_at` of that row.
+            let row = self.load_modes_row.get(i).copied().unwrap_or(i);
+            let cached = self.load_modes_at.get(row).copied().unwrap_or(f64::NAN);
             if cached.to_bits() == local.to_bits() {
                 continue;
             }
@@ -711,6 +756,9 @@ impl SlabTrack {
             }
             if let Some(c) = self.load_modes_at.get_mut(i) {
                 *c = local;
+            }
+            if let Some(r) = self.load_modes_row.get_mut(i) {
+                *r = i;
             }
         }
         Ok(())
@@ -763,17 +811,44 @@ impl SlabTrack {
         points: &[(RailSide, f64)],
         out: &mut [RailPointState],
     ) -> Result<(), TrackError> {
+        self.check_len("x", x.len())?;
+        self.check_len("v", v.len())?;
         let kmax = self.wavenumber.len();
+        let norm = (2.0 / self.length).sqrt();
+        // The two rails' contacts of one wheelset share a position: the modes are filled once,
+        // into the first one's row of `load_modes`, which the second one's row index names.
+        let mut previous: Option<(u64, usize)> = None;
         for (i, (&(rail, position), o)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *o = self.rail_at_body(x, v, rail, position)?;
-            let local = position - self.origin;
-            if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
-                row.copy_from_slice(&self.point_sine);
+            let local = self.local(position)?;
+            let row = match previous {
+                Some((bits, row)) if bits == local.to_bits() => row,
+                _ => {
+                    if let Some(row) = self.load_modes.get_mut(i * kmax..(i + 1) * kmax) {
+                        fill_modes(
+                            PI * local / self.length,
+                            norm,
+                            row,
+                            Some((&mut self.point_slope, &self.wavenumber)),
+                        );
+                    }
+                    if let Some(c) = self.load_modes_at.get_mut(i) {
+                        *c = local;
+                    }
+                    i
+                }
+            };
+            previous = Some((local.to_bits(), row));
+            if let Some(r) = self.load_modes_row.get_mut(i) {
+                *r = row;
             }
-            if let Some(c) = self.load_modes_at.get_mut(i) {
-                *c = local;
-            }
+            let y = self
+                .load_modes
+                .get(row * kmax..(row + 1) * kmax)
+                .unwrap_or(&[]);
+            *o = self.rail_state(x, v, rail, y, &self.point_slope);
         }
+        // `point_slope` now belongs to the last contact, not to `point_sine`.
+        self.point_at = f64::NAN;
         Ok(())
     }
 
@@ -818,6 +893,30 @@ impl SlabTrack {
         self.check_len("x", x.len())?;
         self.check_len("v", v.len())?;
         let local = self.local(position)?;
+        // Repeated calls at one position (the two rails of a wheelset) fill the modes once.
+        if self.point_at.to_bits() != local.to_bits() {
+            let norm = (2.0 / self.length).sqrt();
+            fill_modes(
+                PI * local / self.length,
+                norm,
+                &mut self.point_sine,
+                Some((&mut self.point_slope, &self.wavenumber)),
+            );
+            self.point_at = local;
+        }
+        Ok(self.rail_state(x, v, rail, &self.point_sine, &self.point_slope))
+    }
+
+    /// The rail state on `rail` from the mode values `y` = Y_k and `dy` = Y_k′ at the point.
+    #[inline(always)]
+    fn rail_state(
+        &self,
+        x: &[f64],
+        v: &[f64],
+        rail: RailSide,
+        y: &[f64],
+        dy: &[f64],
+    ) -> RailPointState {
         let base = rail.index() * self.rail_dofs;
         let (kv, kl, kt) = (
             self.counts.vertical,
@@ -825,21 +924,6 @@ impl SlabTrack {
             self.counts.torsion,
         );
         let (vq, lq, tq) = (base, base + 2 * kv, base + 2 * kv + 2 * kl);
-        // The two rails' contacts of one wheelset share a position: fill the modes once.
-        if self.point_at.to_bits() != local.to_bits() {
-            let norm = (2.0 / self.length).sqrt();
-            fill_modes(
-                PI * local / self.length,
-                norm,
-                &mut self.point_sine,
-                Some(&mut self.point_slope),
-            );
-            for (slope, a) in self.point_slope.iter_mut().zip(&self.wavenumber) {
-                *slope *= a;
-            }
-            self.point_at = local;
-        }
-        let (y, dy) = (&self.point_sine, &self.point_slope);
         let field = |start: usize, count: usize| (sub(x, start, count), sub(v, start, count));
         let (w, dw, sw) = {
             let (q, dq) = field(vq, kv);
@@ -851,9 +935,9 @@ impl SlabTrack {
         };
         let (t, dt) = {
             let (q, dq) = field(tq, kt);
-            (dot(q, y), dot(dq, y))
+            dot2(self.kernel, q, dq, y)
         };
-        Ok(RailPointState {
+        RailPointState {
             vertical_displacement: w,
             vertical_velocity: dw,
             vertical_slope: sw,
@@ -862,7 +946,7 @@ impl SlabTrack {
             lateral_slope: sl,
             roll_angle: t,
             roll_rate: dt,
-        })
+        }
     }
 
     /// Vertical displacement of the slab surface at absolute `position` [m], lateral `y` [m] for
@@ -920,11 +1004,8 @@ impl SlabTrack {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), TrackError> {
-        self.forces_body(x, v, a, true)?;
-        for (ai, m) in a.iter_mut().zip(&self.inverse_mass) {
-            *ai *= m;
-        }
-        Ok(())
+        // M⁻¹ is applied inside, at each entry's last write.
+        self.forces_body(x, v, a, true, true)
     }
 
     /// Generalised forces F(X, V) (not yet divided by the masses) into `f`. Every entry of `f` is
@@ -938,7 +1019,7 @@ impl SlabTrack {
         with_loads: bool,
     ) -> Result<(), TrackError> {
         match self.kernel {
-            Kernel::Portable => self.forces_body(x, v, f, with_loads),
+            Kernel::Portable => self.forces_body(x, v, f, with_loads, false),
             // SAFETY: `Kernel::Avx2` is only set after the CPU reported AVX2; the body is safe
             // code.
             #[cfg(target_arch = "x86_64")]
@@ -956,7 +1037,7 @@ impl SlabTrack {
         f: &mut [f64],
         with_loads: bool,
     ) -> Result<(), TrackError> {
-        self.forces_body(x, v, f, with_loads)
+        self.forces_body(x, v, f, with_loads, false)
     }
 
     /// Which compiled version of the hot loops runs (tests compare them).
@@ -966,6 +1047,9 @@ impl SlabTrack {
         self.transform.set_kernel(kernel);
     }
 
+    /// With `scale`, every entry is multiplied by its inverse mass at its last write (the
+    /// accelerations; the masses are uniform per field, and x·(1/m) is the product the separate
+    /// M⁻¹ pass formed); without, by 1 (bit-for-bit the forces).
     #[inline(always)]
     fn forces_body(
         &mut self,
@@ -973,6 +1057,7 @@ impl SlabTrack {
         v: &[f64],
         f: &mut [f64],
         with_loads: bool,
+        scale: bool,
     ) -> Result<(), TrackError> {
         self.check_len("x", x.len())?;
         self.check_len("v", v.len())?;
@@ -987,6 +1072,27 @@ impl SlabTrack {
         let (ktor, ctor) = (self.pad_torsion_stiffness, self.pad_torsion_damping);
         let norm = (2.0 / self.length).sqrt();
         let rd = self.rail_dofs;
+        let nm = self.counts.slab;
+        // The inverse mass of the first DOF of each field (the same in the whole field).
+        let inverse = |i: usize| {
+            if scale {
+                self.inverse_mass.get(i).copied().unwrap_or(1.0)
+            } else {
+                1.0
+            }
+        };
+        let im_rail = [
+            inverse(0),
+            inverse(kv),
+            inverse(2 * kv),
+            inverse(2 * kv + kl),
+            inverse(2 * kv + 2 * kl),
+        ];
+        let im_slab = [
+            inverse(self.slab_start),
+            inverse(self.slab_start + nm),
+            inverse(self.slab_start + nm + 1),
+        ];
         let (f_rails, f_slabs) = f.split_at_mut(self.slab_start.min(f.len()));
         // 1. Rail internal forces and the pad combinations k·q + c·q̇ folded onto the N supports.
         for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
@@ -1001,10 +1107,11 @@ impl SlabTrack {
                 .enumerate()
             {
                 let [c1, c2, c3] = &self.bending_coefficients[plane];
+                let im_p = im_rail[2 * plane + 1];
                 let rows = fq.iter_mut().zip(fpp.iter_mut()).zip(q.iter().zip(p));
                 for (((fq, fpp), (q, p)), ((c1, c2), c3)) in rows.zip(c1.iter().zip(c2).zip(c3)) {
                     *fq = c2 * p - c1 * q;
-                    *fpp = c2 * q - c3 * p;
+                    *fpp = (c2 * q - c3 * p) * im_p;
                 }
             }
             for ((fe, r), c) in fr.iter_mut().zip(xr).zip(&self.torsion_coefficient) {
@@ -1055,76 +1162,130 @@ impl SlabTrack {
                 )?;
             }
         }
-        // 3. Slab side: pad forces, slab loads, mortar.
+        // 3. Slab side: pad forces, slab loads, mortar. Three passes: (a) per slab the mortar
+        // forces, the pad combination of the plate modes and its value at every seat (four
+        // seats per lane group, `seat_sums`), and the lateral pad combination at its seats;
+        // (b) per rail the pad forces at all N supports (four per lane group); (c) per slab the
+        // reactions on its modes (32 modes at a time, `seat_reactions`), Y_s and ψ_s. Per
+        // quantity the operations and their order are those of the former seat-by-seat loop.
         let seats = self.seats;
-        let nm = self.counts.slab;
-        let mut force_max: f64 = 0.0;
         let slab_x = x.get(self.slab_start..).unwrap_or(&[]);
         let slab_v = v.get(self.slab_start..).unwrap_or(&[]);
-        let blocks = f_slabs
-            .chunks_exact_mut(self.slab_dofs)
-            .zip(slab_x.chunks_exact(self.slab_dofs))
-            .zip(slab_v.chunks_exact(self.slab_dofs));
-        for (s, ((fs, xs), vs)) in blocks.enumerate() {
-            let (f_modes, f_rigid) = fs.split_at_mut(nm.min(fs.len()));
-            let (x_modes, x_rigid) = xs.split_at(nm.min(xs.len()));
-            let (v_modes, v_rigid) = vs.split_at(nm.min(vs.len()));
-            let lat = x_rigid.first().copied().unwrap_or(0.0);
-            let yaw = x_rigid.get(1).copied().unwrap_or(0.0);
-            let dlat = v_rigid.first().copied().unwrap_or(0.0);
-            let dyaw = v_rigid.get(1).copied().unwrap_or(0.0);
-            // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i of each mode.
-            let rows = f_modes
-                .iter_mut()
-                .zip(&mut self.slab_mode_combination)
-                .zip(x_modes.iter().zip(v_modes))
-                .zip(&self.slab_modal_stiffness);
-            for (((fe, comb), (q, dq)), kq) in rows {
-                *fe = -(kq * q + self.slab_modal_damping * dq);
-                *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
-            }
-            let mut slab_lateral = 0.0;
-            let mut slab_yaw = 0.0;
-            let mut seat_rows = self.slab_modes.seat_values.chunks_exact(nm.max(1));
-            for rail in 0..2 {
-                let at = &self.at_support[rail];
-                let sf = &mut self.support_force[rail];
-                for (j_local, offset) in self.seat_offset.iter().enumerate().take(seats) {
-                    // No plate modes (all above the slab cut-off): the seats do not move.
-                    let row = seat_rows.next().unwrap_or(&[]);
-                    let j = s * seats + j_local;
-                    let z_comb = dot(row, &self.slab_mode_combination);
-                    let y_comb = fp.lateral_stiffness * (lat + offset * yaw)
-                        + fp.lateral_damping * (dlat + offset * dyaw);
-                    let rz = norm * at[0].get(j).copied().unwrap_or(0.0);
-                    let ry = norm * at[1].get(j).copied().unwrap_or(0.0);
-                    let rt = norm * at[2].get(j).copied().unwrap_or(0.0);
-                    let fz = z_comb - rz;
-                    let fy = y_comb - ry;
-                    let mt = -rt - foot * fy;
-                    force_max = force_max.max(fz.abs());
-                    if let Some(e) = sf[0].get_mut(j) {
-                        *e = fz;
-                    }
-                    if let Some(e) = sf[1].get_mut(j) {
-                        *e = fy;
-                    }
-                    if let Some(e) = sf[2].get_mut(j) {
-                        *e = mt;
-                    }
-                    // Reactions on the slab: −fz at the seat, −fy on Y_s and ψ_s.
-                    for (fe, phi) in f_modes.iter_mut().zip(row) {
-                        *fe -= phi * fz;
-                    }
-                    slab_lateral -= fy;
-                    slab_yaw -= fy * offset;
+        let rigid = |xs: &[f64], vs: &[f64]| {
+            let at = |s: &[f64], i: usize| s.get(nm + i).copied().unwrap_or(0.0);
+            (at(xs, 0), at(xs, 1), at(vs, 0), at(vs, 1))
+        };
+        let (kl_pad, cl_pad) = (fp.lateral_stiffness, fp.lateral_damping);
+        {
+            let blocks = f_slabs
+                .chunks_exact_mut(self.slab_dofs)
+                .zip(slab_x.chunks_exact(self.slab_dofs))
+                .zip(slab_v.chunks_exact(self.slab_dofs));
+            let [z_left, z_right] = &mut self.seat_z;
+            let per_slab = z_left
+                .chunks_exact_mut(seats)
+                .zip(z_right.chunks_exact_mut(seats))
+                .zip(self.seat_lateral.chunks_exact_mut(seats));
+            for (((fs, xs), vs), ((zl, zr), lateral)) in blocks.zip(per_slab) {
+                let (lat, yaw, dlat, dyaw) = rigid(xs, vs);
+                // Mortar on the plate modes, then the pad combination k_v·c_i + c_v·ċ_i.
+                let rows = fs
+                    .iter_mut()
+                    .zip(&mut self.slab_mode_combination)
+                    .zip(xs.iter().zip(vs))
+                    .zip(&self.slab_modal_stiffness);
+                for (((fe, comb), (q, dq)), kq) in rows {
+                    *fe = -(kq * q + self.slab_modal_damping * dq);
+                    *comb = fp.vertical_stiffness * q + fp.vertical_damping * dq;
+                }
+                // No plate modes (all above the slab cut-off): the seats do not move (z = 0).
+                seat_sums(
+                    self.kernel,
+                    &self.seat_lanes,
+                    &self.slab_mode_combination,
+                    &mut self.seat_sum,
+                );
+                let (sl, sr) = self.seat_sum.split_at(seats.min(self.seat_sum.len()));
+                zl.copy_from_slice(sl.get(..seats).unwrap_or(&[]));
+                zr.copy_from_slice(sr.get(..seats).unwrap_or(&[]));
+                for (e, offset) in lateral.iter_mut().zip(&self.seat_offset) {
+                    *e = kl_pad * (lat + offset * yaw) + cl_pad * (dlat + offset * dyaw);
                 }
             }
-            if let [fy, fpsi, ..] = f_rigid {
-                *fy = slab_lateral
-                    - self.slab_lateral_stiffness * lat
-                    - self.slab_lateral_damping * dlat;
-                *fpsi = slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw;
+        }
+        let mut lane_max = [0.0f64; 4];
+        for rail in 0..2 {
+            let ins = [
+                &self.at_support[rail][0][..],
+                &self.at_support[rail][1][..],
+                &self.at_support[rail][2][..],
+                &self.seat_z[rail][..],
+                &self.seat_lateral[..],
+                &self.support_offset[..],
+            ];
+            let [s0, s1, s2] = &mut self.support_force[rail];
+            let outs = [
+                &mut s0[..],
+                &mut s1[..],
+                &mut s2[..],
+                &mut self.seat_fy_offset[rail][..],
+            ];
+            seat_pad_forces(norm, foot, ins, outs, &mut lane_max);
+        }
+        let mut force_max: f64 = 0.0;
+        for m in lane_max {
+            force_max = force_max.max(m);
+        }
+        {
+            let blocks = f_slabs
+                .chunks_exact_mut(self.slab_dofs)
+                .zip(slab_x.chunks_exact(self.slab_dofs))
+                .zip(slab_v.chunks_exact(self.slab_dofs));
+            let [fz_left, fy_left, _] = &self.support_force[0];
+            let [fz_right, fy_right, _] = &self.support_force[1];
+            let [fyo_left, fyo_right] = &self.seat_fy_offset;
+            let per_slab = fz_left
+                .chunks_exact(seats)
+                .zip(fz_right.chunks_exact(seats))
+                .zip(
+                    fy_left
+                        .chunks_exact(seats)
+                        .zip(fy_right.chunks_exact(seats)),
+                )
+                .zip(
+                    fyo_left
+                        .chunks_exact(seats)
+                        .zip(fyo_right.chunks_exact(seats)),
+                );
+            for (((fs, xs), vs), (((fzl, fzr), (fyl, fyr)), (fol, for_))) in blocks.zip(per_slab) {
+                let (lat, yaw, dlat, dyaw) = rigid(xs, vs);
+                let (f_modes, f_rigid) = fs.split_at_mut(nm.min(fs.len()));
+                // Reactions on the slab: −fz at the seats, −fy on Y_s and ψ_s, seat after seat.
+                let mut slab_lateral = 0.0;
+                let mut slab_yaw = 0.0;
+                for (fy, fo) in [(fyl, fol), (fyr, for_)] {
+                    for (fy, fy_offset) in fy.iter().zip(fo) {
+                        slab_lateral -= fy;
+                        slab_yaw -= fy_offset;
+                    }
+                }
+                let force = &mut self.slab_force;
+                for (e, f) in force.iter_mut().zip(f_modes.iter()) {
+                    *e = *f;
+                }
+                seat_reactions(&self.seat_rows_padded, fzl, fzr, force);
+                for (fe, e) in f_modes.iter_mut().zip(force.iter()) {
+                    *fe = *e * im_slab[0];
+                }
+                if let [fy, fpsi, ..] = f_rigid {
+                    *fy = (slab_lateral
+                        - self.slab_lateral_stiffness * lat
+                        - self.slab_lateral_damping * dlat)
+                        * im_slab[1];
+                    *fpsi =
+                        (slab_yaw - self.slab_yaw_stiffness * yaw - self.slab_yaw_damping * dyaw)
+                            * im_slab[2];
+                }
             }
         }
         self.fastener_force_max = force_max;
@@ -1148,36 +1309,69 @@ impl SlabTrack {
             unfold_add(fqv, &load[1], &self.pad_weight, norm);
             unfold_add(fr, &load[2], &self.pad_weight, norm);
         }
-        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`, two loads of
-        // one rail per pass over the modes.
-        if with_loads {
-            let kmax = self.wavenumber.len();
-            for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
-                let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
-                let side = if rail == 0 {
-                    RailSide::Left
-                } else {
-                    RailSide::Right
-                };
-                let mut on_rail = self
-                    .loads
-                    .iter()
-                    .take(self.load_count)
-                    .zip(self.load_modes.chunks_exact(kmax.max(1)))
-                    .filter(|(l, _)| l.rail == side);
-                while let Some((l1, y1)) = on_rail.next() {
-                    match on_rail.next() {
-                        Some((l2, y2)) => {
-                            add_two(fqw, y1, y2, l1.vertical_force, l2.vertical_force);
-                            add_two(fqv, y1, y2, l1.lateral_force, l2.lateral_force);
-                            add_two(fr, y1, y2, l1.roll_moment, l2.roll_moment);
-                        }
-                        None => {
-                            add_two(fqw, y1, y1, l1.vertical_force, 0.0);
-                            add_two(fqv, y1, y1, l1.lateral_force, 0.0);
-                            add_two(fr, y1, y1, l1.roll_moment, 0.0);
-                        }
-                    }
+        // 5. Wheel–rail loads, with the mode values stored by `set_contact_loads`: two loads of
+        // one rail per pair, two pairs per pass over the modes, the inverse mass in the last.
+        let kmax = self.wavenumber.len();
+        for (rail, f_rail) in f_rails.chunks_exact_mut(rd).enumerate() {
+            let [fqw, _, fqv, _, fr] = rail_fields_mut(f_rail, kv, kl, kt);
+            let side = if rail == 0 {
+                RailSide::Left
+            } else {
+                RailSide::Right
+            };
+            let count = if with_loads { self.load_count } else { 0 };
+            let (modes, rows) = (&self.load_modes, &self.load_modes_row);
+            let mut on_rail = self
+                .loads
+                .iter()
+                .take(count)
+                .enumerate()
+                .map(|(i, l)| {
+                    let r = rows.get(i).copied().unwrap_or(i);
+                    (l, modes.get(r * kmax..(r + 1) * kmax).unwrap_or(&[]))
+                })
+                .filter(|(l, _)| l.rail == side)
+                .peekable();
+            let pair = |on_rail: &mut std::iter::Peekable<_>| {
+                let (l1, y1): (&ContactLoad, &[f64]) = on_rail.next()?;
+                Some(match on_rail.next() {
+                    Some((l2, y2)) => (l1, y1, *l2, y2),
+                    None => (
+                        l1,
+                        y1,
+                        ContactLoad {
+                            vertical_force: 0.0,
+                            lateral_force: 0.0,
+                            roll_moment: 0.0,
+                            ..*l1
+                        },
+                        y1,
+                    ),
+                })
+            };
+            let mut scaled = false;
+            while let Some((l1, y1, l2, y2)) = pair(&mut on_rail) {
+                let second = pair(&mut on_rail);
+                let last = on_rail.peek().is_none();
+                let s = |im: f64| if last { im } else { 1.0 };
+                let fields: [(&mut [f64], LoadComponent, f64); 3] = [
+                    (&mut *fqw, |l| l.vertical_force, s(im_rail[0])),
+                    (&mut *fqv, |l| l.lateral_force, s(im_rail[2])),
+                    (&mut *fr, |l| l.roll_moment, s(im_rail[4])),
+                ];
+                for (field, force, im) in fields {
+                    let first = (y1, y2, force(l1), force(&l2));
+                    let next = second.map(|(m1, z1, m2, z2)| (z1, z2, force(m1), force(&m2)));
+                    add_pairs(field, first, next, im);
+                }
+                if last {
+                    scaled = true;
+                    break;
+                }
+            }
+            if scale && !scaled {
+                for (field, im) in [(fqw, im_rail[0]), (fqv, im_rail[2]), (fr, im_rail[4])] {
+                    field.iter_mut().for_each(|e| *e *= im);
                 }
             }
         }
@@ -1693,11 +1887,201 @@ fn rail_fields_mut(s: &mut [f64], kv: usize, kl: usize, kt: usize) -> [&mut [f64
     out
 }
 
-/// `f[k] += a·y1[k] + b·y2[k]` over the common length.
+/// The pad forces at the N supports of one rail, four supports per lane group: `ins` = [rail
+/// values of w, u, θ at the supports (DST-III outputs, unscaled), slab seat sum under each
+/// support, lateral pad combination of the slab under each support, seat offset of each
+/// support], `outs` = [fz, fy, mt, fy·offset]; `lane_max` takes max |fz| per lane (a maximum,
+/// so the grouping does not change it). Per support the operations of the former seat loop.
 #[inline(always)]
-fn add_two(f: &mut [f64], y1: &[f64], y2: &[f64], a: f64, b: f64) {
-    for ((fe, p), q) in f.iter_mut().zip(y1).zip(y2) {
-        *fe += a * p + b * q;
+fn seat_pad_forces(
+    norm: f64,
+    foot: f64,
+    ins: [&[f64]; 6],
+    outs: [&mut [f64]; 4],
+    lane_max: &mut [f64; 4],
+) {
+    let [az, ay, at, z, lateral, offset] = ins;
+    let [oz, oy, ot, ofo] = outs;
+    let one = |az: f64, ay: f64, at: f64, z: f64, y_comb: f64, offset: f64| {
+        let fz = z - norm * az;
+        let fy = y_comb - norm * ay;
+        let mt = -(norm * at) - foot * fy;
+        (fz, fy, mt, fy * offset)
+    };
+    let four = |v: &[f64]| -> [f64; 4] { <[f64; 4]>::try_from(v).unwrap_or([0.0; 4]) };
+    let ins4 = az
+        .chunks_exact(4)
+        .zip(ay.chunks_exact(4))
+        .zip(at.chunks_exact(4))
+        .zip(z.chunks_exact(4))
+        .zip(lateral.chunks_exact(4))
+        .zip(offset.chunks_exact(4));
+    let outs4 = oz
+        .chunks_exact_mut(4)
+        .zip(oy.chunks_exact_mut(4))
+        .zip(ot.chunks_exact_mut(4))
+        .zip(ofo.chunks_exact_mut(4));
+    for ((((((vz, vy), vt), vs), vl), vo), (((dz, dy), dt), dfo)) in ins4.zip(outs4) {
+        let (vz, vy, vt, vs, vl, vo) = (four(vz), four(vy), four(vt), four(vs), four(vl), four(vo));
+        let (mut fz, mut fy, mut mt, mut fo) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        for l in 0..4 {
+            (fz[l], fy[l], mt[l], fo[l]) = one(vz[l], vy[l], vt[l], vs[l], vl[l], vo[l]);
+            lane_max[l] = lane_max[l].max(fz[l].abs());
+        }
+        dz.copy_from_slice(&fz);
+        dy.copy_from_slice(&fy);
+        dt.copy_from_slice(&mt);
+        dfo.copy_from_slice(&fo);
+    }
+    // N is a power of two: a remainder only for N = 2.
+    let n = oz.len();
+    for i in 4 * (n / 4)..n {
+        let get = |v: &[f64]| v.get(i).copied().unwrap_or(0.0);
+        let (fz, fy, mt, fo) = one(get(az), get(ay), get(at), get(z), get(lateral), get(offset));
+        for (dst, value) in [
+            (&mut *oz, fz),
+            (&mut *oy, fy),
+            (&mut *ot, mt),
+            (&mut *ofo, fo),
+        ] {
+            if let Some(d) = dst.get_mut(i) {
+                *d = value;
+            }
+        }
+        lane_max[0] = lane_max[0].max(fz.abs());
+    }
+}
+
+/// The seat tables of [`SlabTrack`] from the row-major [seat][mode] values of `seat_count`
+/// seats and `nm` modes: (`seat_lanes`, `seat_rows_padded`, lane groups, padded mode count).
+fn seat_tables(values: &[f64], nm: usize, seat_count: usize) -> (Vec<f64>, Vec<f64>, usize, usize) {
+    let groups = seat_count.div_ceil(4);
+    let padded = nm.div_ceil(32) * 32;
+    let mut lanes = vec![0.0; groups * nm * 4];
+    let mut rows = vec![0.0; seat_count * padded];
+    for r in 0..seat_count {
+        for i in 0..nm {
+            let value = values.get(r * nm + i).copied().unwrap_or(0.0);
+            if let Some(e) = lanes.get_mut(((r / 4) * nm + i) * 4 + r % 4) {
+                *e = value;
+            }
+            if let Some(e) = rows.get_mut(r * padded + i) {
+                *e = value;
+            }
+        }
+    }
+    (lanes, rows, groups, padded)
+}
+
+/// `out[r] = dot(φ_r, comb)` for every seat r of one slab, four seats per lane group: per lane
+/// the same products and sums in the same order as [`dot`] (eight partial sums over the blocks
+/// of eight modes, their sum from the `Sum` neutral element, then the remaining modes), so each
+/// result is bit-identical to `dot(row_r, comb)` while the lanes are contiguous in memory
+/// (`lanes` as `seat_lanes`: [group][mode][lane]).
+#[inline(always)]
+fn seat_sums(kernel: Kernel, lanes: &[f64], comb: &[f64], out: &mut [f64]) {
+    let nm = comb.len();
+    let neutral: f64 = std::iter::empty::<&f64>().sum();
+    let full = nm / 8;
+    #[cfg(target_arch = "x86_64")]
+    if kernel == Kernel::Avx2 && nm > 0 {
+        // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+        unsafe { super::avx2::seat_sums(lanes, comb, neutral, out) };
+        return;
+    }
+    for (g, o) in out.chunks_exact_mut(4).enumerate() {
+        let group = lanes.get(g * 4 * nm..(g + 1) * 4 * nm).unwrap_or(&[]);
+        let (blocks, rest) = group.split_at(4 * 8 * full.min(group.len() / 32));
+        let mut acc = [[0.0f64; 4]; 8];
+        for (b8, c8) in blocks.chunks_exact(32).zip(comb.chunks_exact(8)) {
+            for ((a, b4), c) in acc.iter_mut().zip(b8.chunks_exact(4)).zip(c8) {
+                for (a, b) in a.iter_mut().zip(b4) {
+                    *a += b * c;
+                }
+            }
+        }
+        let mut sum = [neutral; 4];
+        for a in &acc {
+            for (s, e) in sum.iter_mut().zip(a) {
+                *s += e;
+            }
+        }
+        for (b4, c) in rest
+            .chunks_exact(4)
+            .zip(comb.get(8 * full..).unwrap_or(&[]))
+        {
+            for (s, b) in sum.iter_mut().zip(b4) {
+                *s += b * c;
+            }
+        }
+        if let Ok(o) = <&mut [f64; 4]>::try_from(o) {
+            *o = sum;
+        }
+    }
+}
+
+/// `force[i] −= φ_r[i]·fz[r]` for the seats r in order (as the seat loop subtracted them one
+/// seat at a time), 32 modes at a time held in registers; `rows` as `seat_rows_padded`,
+/// `force` padded to the same multiple of 32.
+#[inline(always)]
+fn seat_reactions(rows: &[f64], fz_left: &[f64], fz_right: &[f64], force: &mut [f64]) {
+    let padded = force.len();
+    for (g, f32s) in force.chunks_exact_mut(32).enumerate() {
+        let mut acc = [[0.0f64; 4]; 8];
+        for (a, f4) in acc.iter_mut().zip(f32s.chunks_exact(4)) {
+            for (a, f) in a.iter_mut().zip(f4) {
+                *a = *f;
+            }
+        }
+        let split = (fz_left.len() * padded).min(rows.len());
+        let (rows_left, rows_right) = rows.split_at(split);
+        for (rows, fz) in [(rows_left, fz_left), (rows_right, fz_right)] {
+            for (row, fz) in rows.chunks_exact(padded.max(1)).zip(fz) {
+                let Some(row) = row
+                    .get(32 * g..32 * g + 32)
+                    .and_then(|r| <&[f64; 32]>::try_from(r).ok())
+                else {
+                    continue;
+                };
+                for (v, a) in acc.iter_mut().enumerate() {
+                    for (l, a) in a.iter_mut().enumerate() {
+                        *a -= row[4 * v + l] * fz;
+                    }
+                }
+            }
+        }
+        for (a, f4) in acc.iter().zip(f32s.chunks_exact_mut(4)) {
+            for (a, f) in a.iter().zip(f4) {
+                *f = *a;
+            }
+        }
+    }
+}
+
+/// Which component of a [`ContactLoad`] loads a field.
+type LoadComponent = fn(&ContactLoad) -> f64;
+
+/// Two wheel loads (mode values y1, y2 and forces a, b) on one field.
+type LoadPair<'a> = (&'a [f64], &'a [f64], f64, f64);
+
+/// One pass of wheel loads over a field: `f[k] = ((f[k] + (a·y1[k] + b·y2[k])) + (c·y3[k] +
+/// d·y4[k]))·s` (the second pair optional): the operations of two successive `add_two` passes
+/// and of the M⁻¹ pass after them (s = 1 leaves the sum unchanged bit for bit).
+#[inline(always)]
+fn add_pairs(f: &mut [f64], p: LoadPair, q: Option<LoadPair>, s: f64) {
+    let (y1, y2, a, b) = p;
+    match q {
+        Some((y3, y4, c, d)) => {
+            let rows = f.iter_mut().zip(y1.iter().zip(y2)).zip(y3.iter().zip(y4));
+            for ((fe, (p1, p2)), (p3, p4)) in rows {
+                *fe = ((*fe + (a * p1 + b * p2)) + (c * p3 + d * p4)) * s;
+            }
+        }
+        None => {
+            for ((fe, p1), p2) in f.iter_mut().zip(y1).zip(y2) {
+                *fe = (*fe + (a * p1 + b * p2)) * s;
+            }
+        }
     }
 }
 
@@ -1786,12 +2170,39 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     sum
 }
 
-/// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)`) for every k, by complex
+/// (`dot(q, y)`, `dot(dq, y)`) in one pass over y: the same partial sums (hand-written with
+/// AVX2, `track::avx2::dot2_blocks`), their sum from the `Sum` neutral element, then the rest.
+#[inline(always)]
+fn dot2(kernel: Kernel, q: &[f64], dq: &[f64], y: &[f64]) -> (f64, f64) {
+    match kernel {
+        Kernel::Portable => (dot(q, y), dot(dq, y)),
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx2 => {
+            let n = q.len().min(dq.len()).min(y.len());
+            let blocks = n / 8;
+            // SAFETY: `Kernel::Avx2` is only chosen after the CPU reported AVX2.
+            let [a, b] = unsafe { super::avx2::dot2_blocks(q, dq, y, blocks) };
+            let (mut sa, mut sb) = (a.iter().sum::<f64>(), b.iter().sum::<f64>());
+            let (rq, rd, ry) = (
+                q.get(8 * blocks..n).unwrap_or(&[]),
+                dq.get(8 * blocks..n).unwrap_or(&[]),
+                y.get(8 * blocks..n).unwrap_or(&[]),
+            );
+            for ((p, d), w) in rq.iter().zip(rd).zip(ry) {
+                sa += p * w;
+                sb += d * w;
+            }
+            (sa, sb)
+        }
+    }
+}
+
+/// `sine[k] = norm·sin((k+1)·α)` (and `cosine[k] = norm·cos((k+1)·α)·factor[k]`) for every k, by complex
 /// rotation of 8 lanes at once (8 independent rotations per block of 8 modes, so the chain of
 /// dependent products is K/8 long), the block angle re-seeded exactly every 128 modes so the
 /// rounding drift stays ~1e-14.
 #[inline(always)]
-fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]>) {
+fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<(&mut [f64], &[f64])>) {
     // Lanes m = 0..8 hold mode m + 1: powers of e^{iα} (7 rotations, error ~1e-16 each).
     let (s1, c1) = alpha.sin_cos();
     let mut base_s = [0.0; 8];
@@ -1818,24 +2229,60 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<&mut [f64]
             *c = co * c8 - so * s8;
         }
     };
+    // Full blocks of 8 (no per-block length test, the lanes stay in registers), then the rest.
+    let full = sine.len() / 8;
+    let (sine_full, sine_rest) = sine.split_at_mut(8 * full);
     match cosine {
-        Some(cosine) => {
-            for (b, (sc, cc)) in sine.chunks_mut(8).zip(cosine.chunks_mut(8)).enumerate() {
+        Some((cosine, factor)) => {
+            let split = (8 * full).min(cosine.len()).min(factor.len());
+            let (cos_full, cos_rest) = cosine.split_at_mut(split);
+            let (factor_full, factor_rest) = factor.split_at(split);
+            let blocks = sine_full.chunks_exact_mut(8).zip(
+                cos_full
+                    .chunks_exact_mut(8)
+                    .zip(factor_full.chunks_exact(8)),
+            );
+            for (b, (sc, (cc, fc))) in blocks.enumerate() {
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
-                copy_lanes(sc, &cur_s);
-                copy_lanes(cc, &cur_c);
+                if let (Ok(sc), Ok(cc), Ok(fc)) = (
+                    <&mut [f64; 8]>::try_from(sc),
+                    <&mut [f64; 8]>::try_from(cc),
+                    <&[f64; 8]>::try_from(fc),
+                ) {
+                    let (f, mut c) = (*fc, [0.0; 8]);
+                    for m in 0..8 {
+                        c[m] = cur_c[m] * f[m];
+                    }
+                    *sc = cur_s;
+                    *cc = c;
+                }
                 rotate(&mut cur_s, &mut cur_c);
+            }
+            if !sine_rest.is_empty() {
+                if full > 0 && full % 16 == 0 {
+                    reseed(full, &mut cur_s, &mut cur_c);
+                }
+                copy_lanes(sine_rest, &cur_s);
+                for ((e, c), f) in cos_rest.iter_mut().zip(&cur_c).zip(factor_rest) {
+                    *e = c * f;
+                }
             }
         }
         None => {
-            for (b, sc) in sine.chunks_mut(8).enumerate() {
+            for (b, sc) in sine_full.chunks_exact_mut(8).enumerate() {
                 if b > 0 && b % 16 == 0 {
                     reseed(b, &mut cur_s, &mut cur_c);
                 }
                 copy_lanes(sc, &cur_s);
                 rotate(&mut cur_s, &mut cur_c);
+            }
+            if !sine_rest.is_empty() {
+                if full > 0 && full % 16 == 0 {
+                    reseed(full, &mut cur_s, &mut cur_c);
+                }
+                copy_lanes(sine_rest, &cur_s);
             }
         }
     }
