@@ -202,6 +202,7 @@ fn single_row_chunk(
 
 /// [`super::rolling_bearing::single_row_lanes`] on AVX2.
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let zero = _mm256_setzero_pd();
     let mut sums = SingleRowSums {
@@ -307,6 +308,7 @@ fn four_point_chunk(
 
 /// [`super::rolling_bearing::four_point_lanes`] on AVX2.
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 pub(super) fn four_point(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let zero = _mm256_setzero_pd();
     let mut sums = FourPointSums {

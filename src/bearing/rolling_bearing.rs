@@ -390,6 +390,9 @@ impl RollingBearing {
     /// vectorizes; AVX2 when the CPU has it, the same code compiled for the baseline CPU
     /// otherwise, bit-identical), the sums are taken in the cage frame and turned back once.
     /// A non-finite input gives a NaN load so the caller's finiteness check catches it.
+    /// Always inlined, so that a caller compiled for AVX2 (the drive unit's evaluation) takes
+    /// the whole evaluation with its element loop into its own code.
+    #[inline(always)]
     pub fn evaluate_rotated(
         &self,
         deflection: &RingDeflection,
@@ -399,6 +402,7 @@ impl RollingBearing {
     }
 
     /// `evaluate_rotated` on a chosen compiled version of the element loop.
+    #[inline(always)]
     fn evaluate_with_kernel(
         &self,
         deflection: &RingDeflection,
@@ -436,7 +440,7 @@ impl RollingBearing {
     }
 
     /// CRB and TRB: one contact per roller, δ_j = (d·e_j − g)cos α + s·d_y·sin α.
-    #[inline]
+    #[inline(always)]
     fn sum_single_row(
         &self,
         deflection: &RingDeflection,
@@ -518,7 +522,7 @@ impl RollingBearing {
     }
 
     /// FPCB: two contact directions per ball, δ_jk = (d·e_j − g)cos α ± d_y·sin α.
-    #[inline]
+    #[inline(always)]
     fn sum_four_point(
         &self,
         deflection: &RingDeflection,
@@ -791,6 +795,7 @@ impl Kernel {
 /// [`single_row_lanes`] with AVX2 intrinsics (see the `avx2` module).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 unsafe fn single_row_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     avx2::single_row(lanes, input)
 }
@@ -798,6 +803,7 @@ unsafe fn single_row_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTo
 /// [`four_point_lanes`] with AVX2 intrinsics (see the `avx2` module).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 unsafe fn four_point_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     avx2::four_point(lanes, input)
 }

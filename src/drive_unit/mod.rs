@@ -349,8 +349,93 @@ impl DriveUnit {
     /// Forces of every element for the unit's coordinates `q`, rates `qd`, the axle's motion
     /// (with its rotation θ_w and rate given separately), the frame's motion and the traction
     /// torque on the rotor [N·m]. Gravity is included. Allocation-free.
+    ///
+    /// On a CPU with AVX2 and FMA the whole evaluation (kinematics, mesh, the five bearings with
+    /// their element loops inlined) is compiled for it, chosen at run time: the same IEEE-754
+    /// operations in the same order (Rust neither fuses a·b + c nor reassociates), so the result
+    /// is bit-identical to the baseline build (tested).
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub fn evaluate(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        axle: &BodyMotion,
+        axle_rotation: f64,
+        axle_rotation_rate: f64,
+        frame: &BodyMotion,
+        motor_torque: f64,
+        out: &mut DriveUnitForces,
+        report: &mut DriveUnitReport,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: the CPU reported AVX2 and FMA; the body is safe code.
+                unsafe {
+                    self.evaluate_avx2(
+                        q,
+                        qd,
+                        axle,
+                        axle_rotation,
+                        axle_rotation_rate,
+                        frame,
+                        motor_torque,
+                        out,
+                        report,
+                    )
+                };
+                return;
+            }
+        }
+        self.evaluate_portable(
+            q,
+            qd,
+            axle,
+            axle_rotation,
+            axle_rotation_rate,
+            frame,
+            motor_torque,
+            out,
+            report,
+        );
+    }
+
+    /// [`Self::evaluate_portable`] compiled with AVX2 and FMA enabled.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_avx2(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        axle: &BodyMotion,
+        axle_rotation: f64,
+        axle_rotation_rate: f64,
+        frame: &BodyMotion,
+        motor_torque: f64,
+        out: &mut DriveUnitForces,
+        report: &mut DriveUnitReport,
+    ) {
+        self.evaluate_portable(
+            q,
+            qd,
+            axle,
+            axle_rotation,
+            axle_rotation_rate,
+            frame,
+            motor_torque,
+            out,
+            report,
+        );
+    }
+
+    /// The evaluation for the baseline CPU (and, inlined, the body of the AVX2 build).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(crate) fn evaluate_portable(
         &self,
         q: &[f64],
         qd: &[f64],
@@ -627,6 +712,64 @@ mod tests {
     /// the axle and the frame, with the housing and pinion displaced by up to 60 µm. Run for
     /// the built-in GearBearing parameters (bearing 4 is smaller than 3: no reuse) and for a
     /// copy with bearing 4 set equal to bearing 3 (reuse).
+    /// Oracle: the baseline build of the same code ([`DriveUnit::evaluate_portable`]). On a CPU
+    /// with AVX2 and FMA, [`DriveUnit::evaluate`] runs the AVX2 build; every force and every
+    /// reported quantity must be bit-identical to the baseline one, over random loaded states of
+    /// both mesh models (on another CPU both calls run the same code and the test still holds).
+    #[test]
+    fn avx2_build_is_bit_identical_to_the_baseline_build() {
+        let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
+        let mut uniform = crate::test_rng::uniform(0xA5A5_0F0F_1234_5678);
+        for model in [MeshModel::Full, MeshModel::Torsional] {
+            let mut unit = DriveUnit::new(&params.drive_unit, [0.0, 0.0, 0.17], 78.5).unwrap();
+            unit.set_mesh_model(model);
+            let (q0, qd0, axle, axle_rotation) = driven_state();
+            let mut loaded = 0;
+            for _ in 0..2000 {
+                let (mut q, mut qd) = (q0, qd0);
+                for (x, v) in q.iter_mut().zip(qd.iter_mut()) {
+                    *x += 4e-5 * (2.0 * uniform() - 1.0);
+                    *v += 0.05 * (2.0 * uniform() - 1.0);
+                }
+                let rotation = axle_rotation + 100.0 * uniform();
+                let frame = BodyMotion {
+                    translation: [1e-4 * uniform(), 0.0, 2e-3 * uniform()],
+                    ..BodyMotion::default()
+                };
+                let torque = 2000.0 * uniform();
+                let mut fast = (DriveUnitForces::default(), DriveUnitReport::default());
+                let mut base = fast;
+                unit.evaluate(
+                    &q,
+                    &qd,
+                    &axle,
+                    rotation,
+                    30.0,
+                    &frame,
+                    torque,
+                    &mut fast.0,
+                    &mut fast.1,
+                );
+                unit.evaluate_portable(
+                    &q,
+                    &qd,
+                    &axle,
+                    rotation,
+                    30.0,
+                    &frame,
+                    torque,
+                    &mut base.0,
+                    &mut base.1,
+                );
+                // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
+                assert_eq!(format!("{fast:?}"), format!("{base:?}"));
+                loaded += base.1.bearings.iter().filter(|b| b.loaded_elements > 0).count();
+            }
+            // Control: the states load bearings (five bearings × 2000 states in all).
+            assert!(loaded > 2000, "{model:?}: {loaded} loaded bearing evaluations");
+        }
+    }
+
     /// A rearward pinion is refused with a message naming the parameter (the unit's geometry
     /// is built for a forward one only).
     #[test]
