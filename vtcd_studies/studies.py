@@ -435,9 +435,11 @@ def _sweep_findings(cfg, v, smooth, irregular) -> list[dict]:
 def _percentage(claim: str, vtcd_pct: float, seed_pct: float) -> dict:
     """A percentage beside the seed's; 'agrees' when within a factor of 1.5 of it (same sign)."""
     ratio = vtcd_pct / seed_pct if seed_pct else float("nan")
+    # NaN: no increment to state (the bearing carries nothing on smooth track).
+    shown = "no increment (unloaded on smooth track)" if math.isnan(vtcd_pct) else f"+{vtcd_pct:.1f} %"
     return {
         "claim": claim,
-        "vtcd": f"+{vtcd_pct:.1f} % (seed +{seed_pct:.1f} %)",
+        "vtcd": f"{shown} (seed +{seed_pct:.1f} %)",
         "agrees": bool(2 / 3 <= ratio <= 1.5),
         "vtcd_pct": vtcd_pct,
         "seed_pct": seed_pct,
