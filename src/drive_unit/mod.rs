@@ -763,10 +763,18 @@ mod tests {
                 );
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{fast:?}"), format!("{base:?}"));
-                loaded += base.1.bearings.iter().filter(|b| b.loaded_elements > 0).count();
+                loaded += base
+                    .1
+                    .bearings
+                    .iter()
+                    .filter(|b| b.loaded_elements > 0)
+                    .count();
             }
             // Control: the states load bearings (five bearings × 2000 states in all).
-            assert!(loaded > 2000, "{model:?}: {loaded} loaded bearing evaluations");
+            assert!(
+                loaded > 2000,
+                "{model:?}: {loaded} loaded bearing evaluations"
+            );
         }
     }
 

@@ -311,9 +311,15 @@ impl SineTransform {
     }
 }
 
-/// The radix-2 stages of half-length h ≥ 4, each over its blocks of 2h.
+/// The radix-2 stages of half-length h ≥ 4, each over its blocks of 2h, with the butterflies
+/// of one block by `butterfly` (the portable or the AVX2 loop).
 #[inline(always)]
-fn later_stages(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
+fn later_stages_with(
+    work: &mut [Complex],
+    stage_twiddle: &[Complex],
+    sign: f64,
+    butterfly: impl Fn(&mut [Complex], &mut [Complex], &[Complex], f64),
+) {
     let n = work.len();
     let mut half = 4;
     let mut offset = 0;
@@ -321,30 +327,26 @@ fn later_stages(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
         let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
         for block in work.chunks_exact_mut(2 * half) {
             let (lo, hi) = block.split_at_mut(half);
-            butterflies(lo, hi, twiddle, sign);
+            butterfly(lo, hi, twiddle, sign);
         }
         offset += half;
         half *= 2;
     }
 }
 
-/// [`later_stages`] with the AVX2 butterflies (one call per transform, so the butterfly loop is
+/// [`later_stages_with`] the portable butterflies.
+fn later_stages(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
+    later_stages_with(work, stage_twiddle, sign, butterflies);
+}
+
+/// [`later_stages_with`] the AVX2 butterflies (one call per transform, so the butterfly loop is
 /// inlined in every block).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn later_stages_avx2(work: &mut [Complex], stage_twiddle: &[Complex], sign: f64) {
-    let n = work.len();
-    let mut half = 4;
-    let mut offset = 0;
-    while half < n {
-        let twiddle = stage_twiddle.get(offset..offset + half).unwrap_or(&[]);
-        for block in work.chunks_exact_mut(2 * half) {
-            let (lo, hi) = block.split_at_mut(half);
-            butterflies_avx2(lo, hi, twiddle, sign);
-        }
-        offset += half;
-        half *= 2;
-    }
+    later_stages_with(work, stage_twiddle, sign, |lo, hi, twiddle, sign| {
+        butterflies_avx2(lo, hi, twiddle, sign)
+    });
 }
 
 /// One radix-2 stage on a block: a ← a + w·b, b ← a − w·b with w = (w.re, sign·w.im).
