@@ -1845,8 +1845,7 @@ fn convergence_of_lateral_quantities() {
 /// state, bit for bit. On a CPU without AVX2 only the portable kernel runs (nothing to compare).
 #[test]
 fn avx2_and_portable_kernels_agree_bit_for_bit() {
-    use super::simd::Kernel;
-    let mut portable = SlabTrack::new(&TrackParams::default(), 0.0).unwrap();
+    let portable = SlabTrack::new(&TrackParams::default(), 0.0).unwrap();
     let n = portable.dof_count();
     let x: Vec<f64> = (0..n)
         .map(|i| 1e-6 * ((0.37 * i as f64).sin() + 0.1))
@@ -1857,25 +1856,47 @@ fn avx2_and_portable_kernels_agree_bit_for_bit() {
         .iter()
         .flat_map(|o| [(RailSide::Left, centre + o), (RailSide::Right, centre + o)])
         .collect();
+    assert_avx2_matches_portable(
+        portable,
+        &x,
+        &v,
+        &points,
+        points.len(),
+        |rail, position, s| ContactLoad {
+            rail,
+            position,
+            vertical_force: 70e3 - 1e9 * s.vertical_displacement,
+            lateral_force: 5e3 + 1e8 * s.lateral_displacement,
+            roll_moment: 300.0 - 1e6 * s.roll_angle,
+        },
+    );
+}
+
+/// Runs the contact evaluation, the first `load_count` loads (`load` of each contact state) and
+/// the accelerations on `track` with the portable kernel and with the one this CPU selects, and
+/// asserts that contact states, accelerations and the largest pad force agree bit for bit (the
+/// portable build is the oracle). On a CPU without AVX2 only the portable kernel runs.
+fn assert_avx2_matches_portable(
+    mut portable: SlabTrack,
+    x: &[f64],
+    v: &[f64],
+    points: &[(RailSide, f64)],
+    load_count: usize,
+    load: impl Fn(RailSide, f64, &RailPointState) -> ContactLoad,
+) {
+    use super::simd::Kernel;
+    let n = portable.dof_count();
     let run = |track: &mut SlabTrack| {
         let mut states = vec![RailPointState::default(); points.len()];
-        track
-            .evaluate_contacts(&x, &v, &points, &mut states)
-            .unwrap();
+        track.evaluate_contacts(x, v, points, &mut states).unwrap();
         let loads: Vec<ContactLoad> = points
             .iter()
             .zip(&states)
-            .map(|(&(rail, position), s)| ContactLoad {
-                rail,
-                position,
-                vertical_force: 70e3 - 1e9 * s.vertical_displacement,
-                lateral_force: 5e3 + 1e8 * s.lateral_displacement,
-                roll_moment: 300.0 - 1e6 * s.roll_angle,
-            })
+            .map(|(&(rail, position), s)| load(rail, position, s))
             .collect();
-        track.set_contact_loads(&loads).unwrap();
+        track.set_contact_loads(&loads[..load_count]).unwrap();
         let mut a = vec![0.0; n];
-        track.accelerations(0.0, &x, &v, &mut a).unwrap();
+        track.accelerations(0.0, x, v, &mut a).unwrap();
         (states, a, track.fastener_force_max())
     };
     let mut fast = portable.clone();
@@ -1942,13 +1963,12 @@ fn lateral_and_torsion_floors_are_validated_and_default_when_missing() {
 /// contacts are 1 mm apart (no shared mode row). Oracle: the portable build, bit for bit.
 #[test]
 fn avx2_and_portable_kernels_agree_bit_for_bit_at_odd_sizes() {
-    use super::simd::Kernel;
     let mut params = TrackParams::default();
     params.window.modes_per_support = 0.0;
     params.window.lateral_modes_per_support = 0.0;
     params.window.torsion_modes_per_support = 0.0;
     params.slab.cutoff_frequency = 1100.0;
-    let mut portable = SlabTrack::new(&params, 0.0).unwrap();
+    let portable = SlabTrack::new(&params, 0.0).unwrap();
     let c = portable.mode_counts();
     assert_eq!((c.vertical % 4, c.torsion % 8), (1, 5), "{c:?}");
     assert!(c.slab > 32, "{c:?}");
@@ -1969,48 +1989,16 @@ fn avx2_and_portable_kernels_agree_bit_for_bit_at_odd_sizes() {
             ]
         })
         .collect();
-    let run = |track: &mut SlabTrack| {
-        let mut states = vec![RailPointState::default(); points.len()];
-        track
-            .evaluate_contacts(&x, &v, &points, &mut states)
-            .unwrap();
-        let loads: Vec<ContactLoad> = points
-            .iter()
-            .zip(&states)
-            .map(|(&(rail, position), s)| ContactLoad {
-                rail,
-                position,
-                vertical_force: 60e3 - 1e9 * s.vertical_displacement,
-                lateral_force: -4e3 + 1e8 * s.lateral_displacement,
-                roll_moment: 200.0 - 1e6 * s.roll_angle,
-            })
-            .collect();
-        // Seven loads: one rail gets an odd number (a single load in its last pass).
-        track.set_contact_loads(&loads[..7]).unwrap();
-        let mut a = vec![0.0; n];
-        track.accelerations(0.0, &x, &v, &mut a).unwrap();
-        (states, a, track.fastener_force_max())
-    };
-    let mut fast = portable.clone();
-    portable.set_kernel(Kernel::Portable);
-    let (s0, a0, f0) = run(&mut portable);
-    assert!(a0.iter().all(|a| a.is_finite()) && f0 > 0.0);
-    if Kernel::detect() == Kernel::Portable {
-        println!("no AVX2 on this CPU: only the portable kernel ran");
-        return;
-    }
-    fast.set_kernel(Kernel::detect());
-    let (s1, a1, f1) = run(&mut fast);
-    assert_eq!(f0.to_bits(), f1.to_bits());
-    for (p, q) in s0.iter().zip(&s1) {
-        assert_eq!(format!("{p:?}"), format!("{q:?}"));
-    }
-    let differing = a0
-        .iter()
-        .zip(&a1)
-        .filter(|(p, q)| p.to_bits() != q.to_bits())
-        .count();
-    assert_eq!(differing, 0, "{differing} of {n} accelerations differ");
+    // Seven loads: one rail gets an odd number (a single load in its last pass).
+    assert_avx2_matches_portable(portable, &x, &v, &points, 7, |rail, position, s| {
+        ContactLoad {
+            rail,
+            position,
+            vertical_force: 60e3 - 1e9 * s.vertical_displacement,
+            lateral_force: -4e3 + 1e8 * s.lateral_displacement,
+            roll_moment: 200.0 - 1e6 * s.roll_angle,
+        }
+    });
 }
 
 /// `evaluate_contacts` lets the second contact of a wheelset use the first one's mode row; a
