@@ -7,6 +7,8 @@
 //! into the FMUs. The variables of each FMU are declared once, in `modelDescription/*.xml`,
 //! from which `build.rs` generates [`generated`].
 
+#[cfg(target_arch = "x86_64")]
+mod avx2_lanes;
 pub mod bearing;
 pub mod drive_unit;
 pub mod fmi;

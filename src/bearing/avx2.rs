@@ -15,6 +15,7 @@ use super::stiffness::{
     MANTISSA_MASK, NINTH_ROOT_GUESS, NINTH_ROOT_LANE_MIN, ROUNDING_MAGIC, TWO_BITS, TWO_POW_52,
     TWO_POW_NINTHS,
 };
+use crate::avx2_lanes::lanes_of;
 use std::arch::x86_64::*;
 
 /// Four f64 from an array (one unaligned load; `_mm256_set_pd` of the four elements compiled
@@ -25,20 +26,6 @@ fn load(x: &[f64; LANES]) -> __m256d {
     // SAFETY: `x` is a reference to four contiguous, initialized f64 (32 bytes), exactly what
     // the unaligned load reads.
     unsafe { _mm256_loadu_pd(x.as_ptr()) }
-}
-
-/// All four lanes of `v`.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn lanes_of(v: __m256d) -> [f64; LANES] {
-    let low = _mm256_castpd256_pd128(v);
-    let high = _mm256_extractf128_pd::<1>(v);
-    [
-        _mm_cvtsd_f64(low),
-        _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)),
-        _mm_cvtsd_f64(high),
-        _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
-    ]
 }
 
 /// `if mask { yes } else { no }` per lane.

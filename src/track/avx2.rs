@@ -7,6 +7,7 @@
 
 #![cfg(target_arch = "x86_64")]
 
+use crate::avx2_lanes::lanes_of;
 use std::arch::x86_64::*;
 
 /// Four f64 from a block of 4 (one unaligned load; safe, no pointer; zeros past a shorter
@@ -18,20 +19,6 @@ fn load(x: &[f64]) -> __m256d {
         [a, b, c, d, ..] => _mm256_set_pd(*d, *c, *b, *a),
         _ => _mm256_setzero_pd(),
     }
-}
-
-/// All four lanes of `v`.
-#[inline]
-#[target_feature(enable = "avx2")]
-fn lanes_of(v: __m256d) -> [f64; 4] {
-    let low = _mm256_castpd256_pd128(v);
-    let high = _mm256_extractf128_pd::<1>(v);
-    [
-        _mm_cvtsd_f64(low),
-        _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)),
-        _mm_cvtsd_f64(high),
-        _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
-    ]
 }
 
 /// The block part of the portable `dot3`: per lane l, a0[l] += q[l]·y[l], a1[l] += q̇[l]·y[l],
