@@ -3,7 +3,8 @@
 //!
 //! The crate is organised by concept: the FMI layer ([`fmi`]) knows nothing of trains; the
 //! physical subsystems ([`gear`], [`bearing`], [`wheel_rail`], [`mechanics`], [`drive_unit`])
-//! know nothing of C (the flexible slab track, [`track`], is a library still to be coupled to the car); the integrator ([`integrator`]) is generic; [`models`] assembles them
+//! know nothing of C, nor does the flexible slab track ([`track`], coupled to the car in
+//! VehicleTrack); the integrator ([`integrator`]) is generic; [`models`] assembles them
 //! into the FMUs. The variables of each FMU are declared once, in `modelDescription/*.xml`,
 //! from which `build.rs` generates [`generated`].
 
