@@ -19,6 +19,7 @@
 // Benchmark code, like tests, may unwrap: a failure here is a broken benchmark, not a model error.
 #![allow(clippy::unwrap_used)]
 
+mod common;
 use std::hint::black_box;
 use std::time::Instant;
 use vtcd::bearing::{default_drive_unit_bearings, CageRotation, RingDeflection, RollingBearing};
@@ -189,17 +190,7 @@ fn best_of(repeat: usize, f: impl Fn() -> f64) -> f64 {
 }
 
 fn main() {
-    // `cargo bench` passes `--bench`; `cargo test --benches` does not: then run once, quickly.
-    let benchmarking = std::env::args().any(|a| a == "--bench");
-    let repeat = if benchmarking {
-        std::env::var("VTCD_BENCH_REPEAT")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(5)
-            .max(1)
-    } else {
-        1
-    };
+    let repeat = common::repeat_count();
     // VTCD_BENCH_PART = model | bearings runs only that part (e.g. under `perf stat`).
     match std::env::var("VTCD_BENCH_PART").as_deref() {
         Ok("model") => {

@@ -20,6 +20,7 @@
 // Benchmark code, like tests, may unwrap: a failure here is a broken benchmark, not a model error.
 #![allow(clippy::unwrap_used)]
 
+mod common;
 use std::hint::black_box;
 use std::time::Instant;
 use vtcd::integrator::{SecondOrderSystem, ZhaiIntegrator, ZhaiParams};
@@ -234,17 +235,7 @@ fn row(label: &str, p: &TrackParams, repeat: usize, reference: f64) -> f64 {
 }
 
 fn main() {
-    // `cargo bench` passes `--bench`; `cargo test --benches` does not: then run once, quickly.
-    let benchmarking = std::env::args().any(|a| a == "--bench");
-    let repeat = if benchmarking {
-        std::env::var("VTCD_BENCH_REPEAT")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(5)
-            .max(1)
-    } else {
-        1
-    };
+    let repeat = common::repeat_count();
     let mut defaults = TrackParams::default();
     // VTCD_BENCH_CONFIG = "N,modes_per_support,cutoff_Hz" replaces the default configuration.
     if let Ok(config) = std::env::var("VTCD_BENCH_CONFIG") {
@@ -268,7 +259,7 @@ fn main() {
         new / old,
         new * 1e-6 / DT
     );
-    if !benchmarking {
+    if !common::benchmarking() {
         return;
     }
     for n in [64, 128, 256] {
