@@ -30,6 +30,7 @@ mod stiffness;
 mod tests;
 
 pub use geometry::{default_drive_unit_bearings, BearingGeometry, BearingKind};
+pub(crate) use rolling_bearing::LoopKernel;
 pub use rolling_bearing::{
     BearingLoad, CageRotation, ElementContact, RingDeflection, RollingBearing,
 };

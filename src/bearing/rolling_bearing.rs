@@ -401,6 +401,18 @@ impl RollingBearing {
         self.evaluate_with_kernel(deflection, rotation, Kernel::detect())
     }
 
+    /// [`Self::evaluate_rotated`] on the element-loop version `kernel` chosen by the caller
+    /// (one feature test for all the bearings of a drive unit instead of one per bearing).
+    #[inline(always)]
+    pub(crate) fn evaluate_on(
+        &self,
+        deflection: &RingDeflection,
+        rotation: &CageRotation,
+        kernel: LoopKernel,
+    ) -> BearingLoad {
+        self.evaluate_with_kernel(deflection, rotation, kernel.0)
+    }
+
     /// `evaluate_rotated` on a chosen compiled version of the element loop.
     #[inline(always)]
     fn evaluate_with_kernel(
@@ -753,6 +765,33 @@ enum Kernel {
     /// Compiled with AVX2 and FMA enabled (x86-64 CPUs that report both).
     #[cfg(target_arch = "x86_64")]
     Avx2,
+}
+
+/// The element-loop version a caller evaluating several bearings chose once
+/// ([`RollingBearing::evaluate_on`]). Only [`LoopKernel::detect`] makes the AVX2 one, so holding
+/// it proves that the CPU reported AVX2 and FMA.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct LoopKernel(Kernel);
+
+impl LoopKernel {
+    /// The fastest version this CPU runs (a cached feature test).
+    #[inline]
+    pub(crate) fn detect() -> LoopKernel {
+        LoopKernel(Kernel::detect())
+    }
+
+    /// The version compiled for the baseline target (runs on every CPU); for tests comparing
+    /// the two builds.
+    #[cfg(test)]
+    pub(crate) fn portable() -> LoopKernel {
+        LoopKernel(Kernel::Portable)
+    }
+
+    /// True for the AVX2-and-FMA version: the CPU reported both.
+    #[inline]
+    pub(crate) fn is_avx2(self) -> bool {
+        self.0 != Kernel::Portable
+    }
 }
 
 impl Kernel {

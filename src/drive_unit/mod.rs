@@ -48,9 +48,11 @@
 //!   bearings 1 and 5 no helical axial force. mesh.force_{x,y,z} report 0 (nothing is applied
 //!   along X, Y, Z); mesh.force, the DTE and the stiffness are reported as in the full model.
 
-use crate::bearing::{BearingGeometry, BearingLoad, CageRotation, RingDeflection, RollingBearing};
+use crate::bearing::{
+    BearingGeometry, BearingLoad, CageRotation, LoopKernel, RingDeflection, RollingBearing,
+};
 use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce, PinionPosition};
-use crate::mechanics::{sin_cos_lanes, BodyMotion, SpringDamper, Wrench};
+use crate::mechanics::{nan_padded, sin_cos_lanes_inline, BodyMotion, SpringDamper, Wrench};
 use serde::{Deserialize, Serialize};
 
 /// Number of degrees of freedom of one drive unit.
@@ -368,12 +370,12 @@ impl DriveUnit {
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
     ) {
+        // One feature test for the whole unit; the bearings' element loops take its answer.
+        let kernel = LoopKernel::detect();
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                // SAFETY: the CPU reported AVX2 and FMA; the body is safe code.
+            if kernel.is_avx2() {
+                // SAFETY: `is_avx2` means the CPU reported AVX2 and FMA; the body is safe code.
                 unsafe {
                     self.evaluate_avx2(
                         q,
@@ -385,6 +387,7 @@ impl DriveUnit {
                         motor_torque,
                         out,
                         report,
+                        kernel,
                     )
                 };
                 return;
@@ -400,6 +403,7 @@ impl DriveUnit {
             motor_torque,
             out,
             report,
+            kernel,
         );
     }
 
@@ -418,6 +422,7 @@ impl DriveUnit {
         motor_torque: f64,
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
+        kernel: LoopKernel,
     ) {
         self.evaluate_portable(
             q,
@@ -429,10 +434,12 @@ impl DriveUnit {
             motor_torque,
             out,
             report,
+            kernel,
         );
     }
 
-    /// The evaluation for the baseline CPU (and, inlined, the body of the AVX2 build).
+    /// The evaluation for the baseline CPU (and, inlined, the body of the AVX2 build), with the
+    /// bearings' element loops on `kernel`.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn evaluate_portable(
@@ -446,10 +453,12 @@ impl DriveUnit {
         motor_torque: f64,
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
+        kernel: LoopKernel,
     ) {
         *out = DriveUnitForces::default();
-        let g = |i: usize| q.get(i).copied().unwrap_or(f64::NAN);
-        let gd = |i: usize| qd.get(i).copied().unwrap_or(f64::NAN);
+        let (q, qd) = (unit_coordinates(q), unit_coordinates(qd));
+        let g = |i: usize| q[i];
+        let gd = |i: usize| qd[i];
         let p = &self.params;
         let a = self.mesh.centre_distance();
         let f = &mut out.own;
@@ -576,7 +585,7 @@ impl DriveUnit {
             self.bearings[3].cage_angle(theta_p, bh),
             self.bearings[4].cage_angle(theta_p, bh),
         ];
-        let (sin, cos) = sin_cos_lanes([cages[0], cages[2], cages[3], cages[4]]);
+        let (sin, cos) = sin_cos_lanes_inline([cages[0], cages[2], cages[3], cages[4]]);
         let lane_rotation = |lane: usize, k: usize| CageRotation {
             angle: cages[k],
             sin: sin[lane],
@@ -601,7 +610,7 @@ impl DriveUnit {
                 dy: ua[1] - us[1],
                 dz: ua[2] - us[2],
             };
-            let load = self.bearings[k].evaluate_rotated(&defl, rotation);
+            let load = self.bearings[k].evaluate_on(&defl, rotation, kernel);
             // r = (0, d, 0) gives r × F no Y component: the spin slot keeps the gear torque.
             out.axle.add_at_y(d, load.force);
             housing_wrench.add_at_y(
@@ -622,7 +631,7 @@ impl DriveUnit {
             let load = if k == 3 && self.identical_pinion_rollers {
                 report.bearings[2]
             } else {
-                self.bearings[k].evaluate_rotated(&defl, rotation)
+                self.bearings[k].evaluate_on(&defl, rotation, kernel)
             };
             for i in 0..3 {
                 f[PINION + i] += load.force[i];
@@ -699,19 +708,21 @@ impl DriveUnit {
     }
 }
 
+/// The unit's first [`DOF`] entries of `s` as an array; entries past the end of a shorter slice
+/// read NaN, which the caller's finiteness check reports.
+#[inline(always)]
+fn unit_coordinates(s: &[f64]) -> [f64; DOF] {
+    match s.first_chunk::<DOF>() {
+        Some(head) => *head,
+        None => nan_padded(s),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::models::gear_bearing::{GearBearingParams, DEFAULT_PARAMETERS_JSON};
 
-    /// Oracle: each bearing evaluated on its own with [`RollingBearing::evaluate`] (its own
-    /// `sin_cos`) at the deflection and cage angle the unit reports. The unit shares one cage
-    /// rotation between bearings whose cage angles are the same number (1 and 2; 3 and 4) and
-    /// evaluates bearing 4 not at all when it equals bearing 3; both are exact reuse, so the
-    /// loads must agree bit for bit (tolerance zero) over 2000 random states of the 12 DOFs,
-    /// the axle and the frame, with the housing and pinion displaced by up to 60 µm. Run for
-    /// the built-in GearBearing parameters (bearing 4 is smaller than 3: no reuse) and for a
-    /// copy with bearing 4 set equal to bearing 3 (reuse).
     /// Oracle: the baseline build of the same code ([`DriveUnit::evaluate_portable`]). On a CPU
     /// with AVX2 and FMA, [`DriveUnit::evaluate`] runs the AVX2 build; every force and every
     /// reported quantity must be bit-identical to the baseline one, over random loaded states of
@@ -760,6 +771,7 @@ mod tests {
                     torque,
                     &mut base.0,
                     &mut base.1,
+                    LoopKernel::portable(),
                 );
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{fast:?}"), format!("{base:?}"));
@@ -795,6 +807,14 @@ mod tests {
         assert!(DriveUnit::new(&params, [0.0; 3], 100.0).is_ok());
     }
 
+    /// Oracle: each bearing evaluated on its own with [`RollingBearing::evaluate`] (its own
+    /// `sin_cos`) at the deflection and cage angle the unit reports. The unit shares one cage
+    /// rotation between bearings whose cage angles are the same number (1 and 2; 3 and 4) and
+    /// evaluates bearing 4 not at all when it equals bearing 3; both are exact reuse, so the
+    /// loads must agree bit for bit (tolerance zero) over 2000 random states of the 12 DOFs,
+    /// the axle and the frame, with the housing and pinion displaced by up to 60 µm. Run for
+    /// the built-in GearBearing parameters (bearing 4 is smaller than 3: no reuse) and for a
+    /// copy with bearing 4 set equal to bearing 3 (reuse).
     #[test]
     fn shared_cage_rotations_and_reused_bearing_are_exact() {
         let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();

@@ -96,14 +96,35 @@ pub const ANGLE_LANES: usize = 4;
 #[inline]
 pub fn sin_cos_lanes(x: [f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
     #[cfg(target_arch = "x86_64")]
-    let (mut sin, mut cos) = if std::arch::is_x86_feature_detected!("avx2") {
+    let (sin, cos) = if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU reported AVX2; the body is safe code.
         unsafe { sin_cos_lanes_avx2(&x) }
     } else {
         sin_cos_lanes_fast(&x)
     };
     #[cfg(not(target_arch = "x86_64"))]
-    let (mut sin, mut cos) = sin_cos_lanes_fast(&x);
+    let (sin, cos) = sin_cos_lanes_fast(&x);
+    redo_outside_fast_range(&x, sin, cos)
+}
+
+/// [`sin_cos_lanes`] compiled in its caller, without the run-time feature test: for a caller
+/// that is itself compiled for AVX2 (the drive unit's evaluation), which then takes the lane
+/// code into its own body. Bit-identical to [`sin_cos_lanes`] on every build (tested).
+#[inline(always)]
+pub(crate) fn sin_cos_lanes_inline(
+    x: [f64; ANGLE_LANES],
+) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+    let (sin, cos) = sin_cos_lanes_fast(&x);
+    redo_outside_fast_range(&x, sin, cos)
+}
+
+/// Replaces the lanes outside the fast range (|x| > [`FAST_RANGE`], NaN, ∞) by `f64::sin_cos`.
+#[inline(always)]
+fn redo_outside_fast_range(
+    x: &[f64; ANGLE_LANES],
+    mut sin: [f64; ANGLE_LANES],
+    mut cos: [f64; ANGLE_LANES],
+) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
     for ((xi, s), c) in x.iter().zip(&mut sin).zip(&mut cos) {
         // NaN is outside too.
         if xi.abs() > FAST_RANGE || xi.is_nan() {
@@ -207,7 +228,8 @@ mod tests {
     }
 
     /// Oracle: the scalar [`sin_cos`] (tested against glibc above). Every lane of
-    /// [`sin_cos_lanes`], on both compiled paths, is bit-identical to it: cage-angle-like and
+    /// [`sin_cos_lanes`], on both compiled paths, and of [`sin_cos_lanes_inline`] is bit-identical
+    /// to it: cage-angle-like and
     /// log-uniform angles of both signs, quadrant boundaries, and lanes outside the fast range
     /// (1e9, ∞, NaN) mixed with fast ones.
     #[test]
@@ -241,10 +263,16 @@ mod tests {
                 x[k % ANGLE_LANES] = specials[(k / 97) % specials.len()];
             }
             let (sin, cos) = sin_cos_lanes(x);
+            let (inline_sin, inline_cos) = sin_cos_lanes_inline(x);
             let (fast_sin, fast_cos) = sin_cos_lanes_fast(&x);
             for i in 0..ANGLE_LANES {
                 let (s, c) = sin_cos(x[i]);
                 assert!(same(sin[i], s) && same(cos[i], c), "x = {:e}", x[i]);
+                assert!(
+                    same(inline_sin[i], s) && same(inline_cos[i], c),
+                    "x = {:e}",
+                    x[i]
+                );
                 if x[i].abs() <= FAST_RANGE {
                     assert!(
                         same(fast_sin[i], s) && same(fast_cos[i], c),

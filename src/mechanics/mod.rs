@@ -8,7 +8,20 @@
 //! r × F to the rotations (the transpose of the same map, so elastic elements stay conservative).
 
 mod angle;
+pub(crate) use angle::sin_cos_lanes_inline;
 pub use angle::{sin_cos, sin_cos_lanes, ANGLE_LANES};
+
+/// `s` cut or NaN-padded to `N` entries: a state read off a slice of the wrong length reads NaN
+/// where it has no entry, which the step's finiteness check reports (the cold path of the
+/// fixed-size state reads).
+#[cold]
+pub(crate) fn nan_padded<const N: usize>(s: &[f64]) -> [f64; N] {
+    let mut padded = [f64::NAN; N];
+    for (p, value) in padded.iter_mut().zip(s) {
+        *p = *value;
+    }
+    padded
+}
 
 /// Index of X in a 6-vector of body coordinates.
 pub const X: usize = 0;

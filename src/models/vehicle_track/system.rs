@@ -8,7 +8,7 @@ use super::*;
 use crate::drive_unit::{self, DriveUnit, DriveUnitForces, DriveUnitReport};
 use crate::fmi::model::ModelError;
 use crate::integrator::SecondOrderSystem;
-use crate::mechanics::{BodyMotion, SpringDamper, Wrench};
+use crate::mechanics::{nan_padded, BodyMotion, SpringDamper, Wrench};
 use crate::models::excitation::IrregularitySource;
 use crate::models::wheelset::{
     wheelset_forces, WheelRailContact, WheelReport, WheelsetContactForces, WheelsetState,
@@ -146,16 +146,6 @@ fn add_one_axis(w: &mut Wrench, r: [f64; 3], axis: usize, f: f64) {
 #[inline]
 fn car_coordinates(s: &[f64]) -> Option<&[f64; STATE]> {
     s.try_into().ok()
-}
-
-/// `s` cut or NaN-padded to [`STATE`] entries (NaN is what the finiteness check reports).
-#[cold]
-fn nan_padded(s: &[f64]) -> [f64; STATE] {
-    let mut padded = [f64::NAN; STATE];
-    for (p, value) in padded.iter_mut().zip(s) {
-        *p = *value;
-    }
-    padded
 }
 
 /// Motion of a body from the state vectors: translations at `base`, rotations at the given
