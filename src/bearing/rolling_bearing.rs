@@ -9,6 +9,7 @@ use super::stiffness::{
     NINTH_ROOT_LANE_MAX, NINTH_ROOT_LANE_MIN, ROLLER_EXPONENT,
 };
 use super::BearingError;
+use crate::mechanics::Real;
 use std::f64::consts::TAU;
 
 /// Displacement of the inner ring (shaft) relative to the outer ring (housing) [m], railway
@@ -346,8 +347,10 @@ impl RollingBearing {
 
     /// Cage angle θ_c of element 1 [rad] from the integrated ring angles θ_i, θ_o [rad]
     /// (pure rolling, seed Eq 4): [θ_i(1 − γ) + θ_o(1 + γ)]/2 + θ_0.
-    pub fn cage_angle(&self, inner_ring_angle: f64, outer_ring_angle: f64) -> f64 {
-        0.5 * (inner_ring_angle * (1.0 - self.gamma) + outer_ring_angle * (1.0 + self.gamma))
+    /// Lane-wise for `T = F64x4`.
+    #[inline]
+    pub fn cage_angle<T: Real>(&self, inner_ring_angle: T, outer_ring_angle: T) -> T {
+        (inner_ring_angle * (1.0 - self.gamma) + outer_ring_angle * (1.0 + self.gamma)) * 0.5
             + self.initial_cage_angle
     }
 

@@ -52,7 +52,7 @@ use crate::bearing::{
     BearingGeometry, BearingLoad, CageRotation, LoopKernel, RingDeflection, RollingBearing,
 };
 use crate::gear::{GearBodyState, HelicalGearMesh, HelicalGearParams, MeshForce, PinionPosition};
-use crate::mechanics::{nan_padded, sin_cos_lanes_inline, BodyMotion, SpringDamper, Wrench};
+use crate::mechanics::{array3, array4, nan_padded, BodyMotion, F64x4, Real, SpringDamper, Wrench};
 use serde::{Deserialize, Serialize};
 
 /// Number of degrees of freedom of one drive unit.
@@ -145,16 +145,90 @@ pub struct DriveUnitReport {
     pub cage_angles: [f64; 5],
 }
 
-/// Generalized forces of one evaluation.
+/// Generalized forces of one evaluation (`T = F64x4`: of four units, one per lane).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct DriveUnitForces {
+pub struct DriveUnitForces<T: Real = f64> {
     /// On the 12 drive-unit DOFs [N, N·m].
-    pub own: [f64; DOF],
+    pub own: [T; DOF],
     /// On the wheelset: translations and (roll, spin θ_w, yaw) — the spin entry is the torque in
     /// the θ_w sense [N, N·m].
-    pub axle: Wrench,
+    pub axle: Wrench<T>,
     /// On the frame, about the frame's reference point [N, N·m].
-    pub frame: Wrench,
+    pub frame: Wrench<T>,
+}
+
+impl DriveUnitForces<F64x4> {
+    /// Unit `i`'s forces (lane i).
+    #[inline(always)]
+    fn lane(&self, i: usize) -> DriveUnitForces {
+        let wrench = |w: &Wrench<F64x4>| Wrench {
+            force: array3(|k| w.force[k].lane(i)),
+            moment: array3(|k| w.moment[k].lane(i)),
+        };
+        let mut own = [0.0; DOF];
+        for (o, x) in own.iter_mut().zip(&self.own) {
+            *o = x.lane(i);
+        }
+        DriveUnitForces {
+            own,
+            axle: wrench(&self.axle),
+            frame: wrench(&self.frame),
+        }
+    }
+}
+
+/// The cage angles of bearings 1–5 and the sines and cosines of bearings 1, 3, 4, 5 (lane-wise).
+struct CageTurns<'a, T: Real> {
+    cages: &'a [T; 5],
+    sin: &'a [T; 4],
+    cos: &'a [T; 4],
+}
+
+impl<T: Real> CageTurns<'_, T> {
+    /// Unit `unit`'s rotation of bearing `k`; bearing 2 shares bearing 1's when its cage angle
+    /// is the same number (equal γ and θ_0).
+    #[inline(always)]
+    fn rotation(&self, unit: usize, k: usize) -> CageRotation {
+        let of = |lane: usize, k: usize| CageRotation {
+            angle: self.cages[k].lane(unit),
+            sin: self.sin[lane].lane(unit),
+            cos: self.cos[lane].lane(unit),
+        };
+        match k {
+            0 => of(0, 0),
+            1 => shared_rotation(self.cages[1].lane(unit), &of(0, 0)),
+            _ => of(k - 1, k),
+        }
+    }
+}
+
+/// Four 3-vectors as one 3-vector of lanes (entry j of vector i in lane i of entry j).
+#[inline(always)]
+fn vector_lanes(v: [[f64; 3]; 4]) -> [F64x4; 3] {
+    array3(|j| F64x4([v[0][j], v[1][j], v[2][j], v[3][j]]))
+}
+
+/// The arguments of one unit's [`DriveUnit::evaluate`], for [`DriveUnit::evaluate_four`].
+#[derive(Clone, Copy, Debug)]
+pub struct DriveUnitInput<'a> {
+    /// The unit's 12 coordinates and their rates.
+    pub q: &'a [f64],
+    pub qd: &'a [f64],
+    /// The axle's motion, its rotation θ_w [rad] and rate [rad/s].
+    pub axle: &'a BodyMotion,
+    pub axle_rotation: f64,
+    pub axle_rotation_rate: f64,
+    /// The frame's motion.
+    pub frame: &'a BodyMotion,
+    /// Traction torque on the rotor [N·m].
+    pub motor_torque: f64,
+}
+
+/// What tells the units of one build apart (`T = F64x4`: four units, one per lane): where the
+/// axle sits in the frame and the C-bracket's installation offset [m].
+struct Placement<T: Real> {
+    axle_in_frame: [T; 3],
+    bracket_offset: [T; 3],
 }
 
 /// A drive unit ready to evaluate.
@@ -407,6 +481,104 @@ impl DriveUnit {
         );
     }
 
+    /// True when `other` is built like this unit (same parameters, mesh, bearings and mesh
+    /// model) and may differ only in its placement (where its axle sits in the frame, its
+    /// C-bracket offset): the condition for [`DriveUnit::evaluate_four`].
+    pub fn same_build(&self, other: &DriveUnit) -> bool {
+        self.params == other.params
+            && self.mesh == other.mesh
+            && self.bearings == other.bearings
+            && self.masses == other.masses
+            && self.identical_pinion_rollers == other.identical_pinion_rollers
+            && self.mesh_model == other.mesh_model
+    }
+
+    /// [`DriveUnit::evaluate`] of four units of one build (see [`DriveUnit::same_build`]; the
+    /// caller checks it) at once: unit i with `inputs[i]`, its forces into `out[i]` and its
+    /// report into `reports[i]`. The kinematics, couplings, mesh and load placing run four
+    /// lanes wide (AVX2 when the CPU has it); every number is bit-identical to four separate
+    /// [`DriveUnit::evaluate`] calls (tested).
+    #[inline]
+    pub fn evaluate_four(
+        units: &[DriveUnit; 4],
+        inputs: &[DriveUnitInput; 4],
+        out: &mut [DriveUnitForces; 4],
+        reports: &mut [DriveUnitReport; 4],
+    ) {
+        let kernel = LoopKernel::detect();
+        #[cfg(target_arch = "x86_64")]
+        {
+            if kernel.is_avx2() {
+                // SAFETY: `is_avx2` means the CPU reported AVX2 and FMA; the body is safe code.
+                unsafe { Self::evaluate_four_avx2(units, inputs, out, reports, kernel) };
+                return;
+            }
+        }
+        Self::evaluate_four_portable(units, inputs, out, reports, kernel);
+    }
+
+    /// [`Self::evaluate_four_portable`] compiled with AVX2 and FMA enabled.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn evaluate_four_avx2(
+        units: &[DriveUnit; 4],
+        inputs: &[DriveUnitInput; 4],
+        out: &mut [DriveUnitForces; 4],
+        reports: &mut [DriveUnitReport; 4],
+        kernel: LoopKernel,
+    ) {
+        Self::evaluate_four_portable(units, inputs, out, reports, kernel);
+    }
+
+    /// The four units' inputs turned into lanes, [`Self::evaluate_lanes`] on them with the
+    /// first unit's build, and the lanes handed back to each unit.
+    #[inline(always)]
+    fn evaluate_four_portable(
+        units: &[DriveUnit; 4],
+        inputs: &[DriveUnitInput; 4],
+        out: &mut [DriveUnitForces; 4],
+        reports: &mut [DriveUnitReport; 4],
+        kernel: LoopKernel,
+    ) {
+        let coordinates = |x: [[f64; DOF]; 4]| -> [F64x4; DOF] {
+            let mut lanes = [F64x4::default(); DOF];
+            for (j, l) in lanes.iter_mut().enumerate() {
+                *l = F64x4([x[0][j], x[1][j], x[2][j], x[3][j]]);
+            }
+            lanes
+        };
+        let q = coordinates(array4(|i| unit_coordinates(inputs[i].q)));
+        let qd = coordinates(array4(|i| unit_coordinates(inputs[i].qd)));
+        let motion = |m: [&BodyMotion; 4]| BodyMotion {
+            translation: vector_lanes(array4(|i| m[i].translation)),
+            rotation: vector_lanes(array4(|i| m[i].rotation)),
+            velocity: vector_lanes(array4(|i| m[i].velocity)),
+            rotation_rate: vector_lanes(array4(|i| m[i].rotation_rate)),
+        };
+        let scalar = |f: &dyn Fn(&DriveUnitInput) -> f64| F64x4(array4(|i| f(&inputs[i])));
+        let placement = Placement {
+            axle_in_frame: vector_lanes(array4(|i| units[i].axle_in_frame)),
+            bracket_offset: vector_lanes(array4(|i| units[i].bracket_offset)),
+        };
+        let mut lanes = DriveUnitForces::default();
+        units[0].evaluate_lanes(
+            &placement,
+            &q,
+            &qd,
+            &motion(array4(|i| inputs[i].axle)),
+            scalar(&|i| i.axle_rotation),
+            scalar(&|i| i.axle_rotation_rate),
+            &motion(array4(|i| inputs[i].frame)),
+            scalar(&|i| i.motor_torque),
+            &mut lanes,
+            reports,
+            kernel,
+        );
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = lanes.lane(i);
+        }
+    }
+
     /// [`Self::evaluate_portable`] compiled with AVX2 and FMA enabled.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
@@ -439,7 +611,7 @@ impl DriveUnit {
     }
 
     /// The evaluation for the baseline CPU (and, inlined, the body of the AVX2 build), with the
-    /// bearings' element loops on `kernel`.
+    /// bearings' element loops on `kernel`: [`Self::evaluate_lanes`] for this one unit.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn evaluate_portable(
@@ -455,15 +627,60 @@ impl DriveUnit {
         report: &mut DriveUnitReport,
         kernel: LoopKernel,
     ) {
+        let placement = Placement {
+            axle_in_frame: self.axle_in_frame,
+            bracket_offset: self.bracket_offset,
+        };
+        self.evaluate_lanes(
+            &placement,
+            &unit_coordinates(q),
+            &unit_coordinates(qd),
+            axle,
+            axle_rotation,
+            axle_rotation_rate,
+            frame,
+            motor_torque,
+            out,
+            std::slice::from_mut(report),
+            kernel,
+        );
+    }
+
+    /// Forces of [`Self::evaluate`] for `T::LANES` units of this unit's build at once, lane i
+    /// being unit i with its `placement` lane, coordinates, axle, frame and torque lanes;
+    /// `reports[i]` gets unit i's report. One source for one unit (`T = f64`) and for the
+    /// car's four (`T = F64x4`, [`DriveUnit::evaluate_four`]): the kinematics, couplings, mesh
+    /// and the placing of the bearing loads run lane-wise; each bearing is evaluated unit by
+    /// unit (its element loop is already lane-wise over the elements). Every operation is the
+    /// one the scalar code performs, in the same order, so lane i is bit-identical to
+    /// evaluating unit i alone (tested).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn evaluate_lanes<T: Real>(
+        &self,
+        placement: &Placement<T>,
+        q: &[T; DOF],
+        qd: &[T; DOF],
+        axle: &BodyMotion<T>,
+        axle_rotation: T,
+        axle_rotation_rate: T,
+        frame: &BodyMotion<T>,
+        motor_torque: T,
+        out: &mut DriveUnitForces<T>,
+        reports: &mut [DriveUnitReport],
+        kernel: LoopKernel,
+    ) {
         *out = DriveUnitForces::default();
-        let (q, qd) = (unit_coordinates(q), unit_coordinates(qd));
         let g = |i: usize| q[i];
         let gd = |i: usize| qd[i];
+        let zero = T::splat(0.0);
+        let neg = |f: [T; 3]| [-f[0], -f[1], -f[2]];
         let p = &self.params;
         let a = self.mesh.centre_distance();
         let f = &mut out.own;
-        let gravity = self.gravity();
-        f.copy_from_slice(&gravity);
+        for (fi, g) in f.iter_mut().zip(self.gravity()) {
+            *fi = T::splat(g);
+        }
 
         // Housing and pinion motion.
         let (xh, yh, zh, bh) = (g(HOUSING), g(HOUSING + 1), g(HOUSING + 2), g(HOUSING + 3));
@@ -488,45 +705,44 @@ impl DriveUnit {
         // Flexible coupling and traction torque.
         let twist = g(MOTOR + 3) - theta_p;
         let twist_rate = gd(MOTOR + 3) - omega_p;
-        let coupling = p.coupling_stiffness * twist + p.coupling_damping * twist_rate;
+        let coupling = twist * p.coupling_stiffness + twist_rate * p.coupling_damping;
         f[MOTOR + 3] += motor_torque - coupling;
         f[PINION + 3] += coupling;
-        report.coupling_torque = coupling;
-        report.coupling_twist = twist;
         // Stator reaction: the frame takes −T about the rotor axis (+Y).
-        out.frame.add_moment([0.0, -motor_torque, 0.0]);
+        out.frame.add_moment([zero, -motor_torque, zero]);
 
         // Motor suspension: motor centre at the pinion's X, on the axle's level.
-        let motor_nominal = [
-            self.axle_in_frame[0] + a,
-            self.axle_in_frame[1],
-            self.axle_in_frame[2],
-        ];
+        let axle_in_frame = placement.axle_in_frame;
+        let motor_nominal = [axle_in_frame[0] + a, axle_in_frame[1], axle_in_frame[2]];
         let (uf, vf) = frame.point(motor_nominal);
         let um = [g(MOTOR), g(MOTOR + 1), g(MOTOR + 2)];
         let vm = [gd(MOTOR), gd(MOTOR + 1), gd(MOTOR + 2)];
         let fm = p.motor_suspension.force_on_b(uf, vf, um, vm);
-        report.motor_mount_stretch = [uf[0] - um[0], uf[1] - um[1], uf[2] - um[2]];
+        let motor_mount_stretch = [uf[0] - um[0], uf[1] - um[1], uf[2] - um[2]];
         for i in 0..3 {
             f[MOTOR + i] += fm[i];
         }
-        out.frame.add_at(motor_nominal, [-fm[0], -fm[1], -fm[2]]);
+        out.frame.add_at(motor_nominal, neg(fm));
 
         // C-bracket: housing point at (l_c, 0, 0) from the axle; frame point at the same place.
         let lc = p.c_bracket_offset_x;
-        let hang_in_frame = self.bracket_in_frame();
+        let hang_in_frame = [
+            axle_in_frame[0] + lc,
+            axle_in_frame[1] + p.gear_lateral_offset,
+            axle_in_frame[2],
+        ];
         let (ufc, vfc) = frame.point(hang_in_frame);
         let (uhc, vhc) = housing.point_on_x(lc);
-        let o = self.bracket_offset;
+        let o = placement.bracket_offset;
         let ufc = [ufc[0] - o[0], ufc[1] - o[1], ufc[2] - o[2]];
         let fc = p.c_bracket.force_on_b(ufc, vfc, uhc, vhc);
-        report.bracket_stretch = [ufc[0] - uhc[0], ufc[1] - uhc[1], ufc[2] - uhc[2]];
+        let bracket_stretch = [ufc[0] - uhc[0], ufc[1] - uhc[1], ufc[2] - uhc[2]];
         let mut housing_wrench = Wrench::default();
         housing_wrench.add_at_x(lc, fc);
-        out.frame.add_at(hang_in_frame, [-fc[0], -fc[1], -fc[2]]);
+        out.frame.add_at(hang_in_frame, neg(fc));
 
         // Gear mesh: gear on the axle at the gear plane.
-        match self.mesh_model {
+        let mesh = match self.mesh_model {
             MeshModel::Full => {
                 let (ug, vg) = axle.point_on_y(p.gear_lateral_offset);
                 let gear_state = GearBodyState {
@@ -546,17 +762,11 @@ impl DriveUnit {
                     f[PINION + i] += mesh.force_on_pinion[i];
                 }
                 f[PINION + 3] += mesh.torque_on_pinion;
-                out.axle.add_at_y(
-                    p.gear_lateral_offset,
-                    [
-                        -mesh.force_on_pinion[0],
-                        -mesh.force_on_pinion[1],
-                        -mesh.force_on_pinion[2],
-                    ],
-                );
+                out.axle
+                    .add_at_y(p.gear_lateral_offset, neg(mesh.force_on_pinion));
                 // The spin entry of the axle wrench carries the torque in the θ_w sense.
                 out.axle.moment[1] = mesh.torque_on_gear;
-                report.mesh = mesh;
+                mesh
             }
             MeshModel::Torsional => {
                 let mut mesh = self.torsional_mesh(
@@ -571,13 +781,14 @@ impl DriveUnit {
                 out.axle.moment[1] = mesh.torque_on_gear;
                 // δ depends on β_h through −(r_bp + r_bg)·cos β_b: the housing's share.
                 f[HOUSING + 3] += mesh.torque_on_gear - mesh.torque_on_pinion;
-                mesh.force_on_pinion = [0.0; 3];
-                report.mesh = mesh;
+                mesh.force_on_pinion = [zero; 3];
+                mesh
             }
-        }
+        };
 
-        // Cage angles of bearings 1, 3, 4, 5 in one four-lane sin_cos; bearing 2 shares
-        // bearing 1's rotation when its cage angle is the same number (equal γ and θ_0).
+        // Cage angles of bearings 1, 3, 4, 5 in one four-lane sin_cos per unit (T = f64) or
+        // one per bearing for the four units (T = F64x4); bearing 2 shares bearing 1's
+        // rotation when its cage angle is the same number (equal γ and θ_0).
         let cages = [
             self.bearings[0].cage_angle(axle_rotation, -bh),
             self.bearings[1].cage_angle(axle_rotation, -bh),
@@ -585,60 +796,32 @@ impl DriveUnit {
             self.bearings[3].cage_angle(theta_p, bh),
             self.bearings[4].cage_angle(theta_p, bh),
         ];
-        let (sin, cos) = sin_cos_lanes_inline([cages[0], cages[2], cages[3], cages[4]]);
-        let lane_rotation = |lane: usize, k: usize| CageRotation {
-            angle: cages[k],
-            sin: sin[lane],
-            cos: cos[lane],
+        let (sin, cos) = T::sin_cos_four([cages[0], cages[2], cages[3], cages[4]]);
+        let turns = CageTurns {
+            cages: &cages,
+            sin: &sin,
+            cos: &cos,
         };
-        let first = lane_rotation(0, 0);
-        let rotations = [
-            first,
-            shared_rotation(cages[1], &first),
-            lane_rotation(1, 2),
-            lane_rotation(2, 3),
-            lane_rotation(3, 4),
-        ];
-        report.cage_angles = cages;
         // Bearings 1, 2: axle (inner ring) in the housing (outer ring).
-        for (k, rotation) in rotations.iter().enumerate().take(2) {
+        for k in 0..2 {
             let d = p.axle_bearing_lateral_offsets[k];
             let (ua, _) = axle.point_on_y(d);
             let (us, _) = housing.point_on_y(d - p.gear_lateral_offset);
-            let defl = RingDeflection {
-                dx: ua[0] - us[0],
-                dy: ua[1] - us[1],
-                dz: ua[2] - us[2],
-            };
-            let load = self.bearings[k].evaluate_on(&defl, rotation, kernel);
+            let defl = [ua[0] - us[0], ua[1] - us[1], ua[2] - us[2]];
+            let force = self.bearing_lanes(k, defl, &turns, reports, kernel);
             // r = (0, d, 0) gives r × F no Y component: the spin slot keeps the gear torque.
-            out.axle.add_at_y(d, load.force);
-            housing_wrench.add_at_y(
-                d - p.gear_lateral_offset,
-                [-load.force[0], -load.force[1], -load.force[2]],
-            );
-            report.bearings[k] = load;
-            report.deflections[k] = defl;
+            out.axle.add_at_y(d, force);
+            housing_wrench.add_at_y(d - p.gear_lateral_offset, neg(force));
         }
         // Bearings 3, 4, 5: pinion (inner ring) in the housing seat ahead of the axle.
         let (seat, _) = housing.point_on_x(a);
-        let defl = RingDeflection {
-            dx: pin[0] - seat[0],
-            dy: pin[1] - seat[1],
-            dz: pin[2] - seat[2],
-        };
-        for (k, rotation) in rotations.iter().enumerate().skip(2) {
-            let load = if k == 3 && self.identical_pinion_rollers {
-                report.bearings[2]
-            } else {
-                self.bearings[k].evaluate_on(&defl, rotation, kernel)
-            };
+        let defl = [pin[0] - seat[0], pin[1] - seat[1], pin[2] - seat[2]];
+        for k in 2..5 {
+            let force = self.bearing_lanes(k, defl, &turns, reports, kernel);
             for i in 0..3 {
-                f[PINION + i] += load.force[i];
+                f[PINION + i] += force[i];
             }
-            housing_wrench.add_at_x(a, [-load.force[0], -load.force[1], -load.force[2]]);
-            report.bearings[k] = load;
-            report.deflections[k] = defl;
+            housing_wrench.add_at_x(a, neg(force));
         }
         // The mesh force acts at the pitch point, r_g from the gear's centre towards the pinion
         // and r_p from the pinion's (a = r_g + r_p), not at the two centres where it is applied
@@ -649,9 +832,9 @@ impl DriveUnit {
         // wheelset and its housing — 2.8 kN·m at 2 kN·m of motor torque, which yawed every
         // wheelset by ≈ 1.4 mrad against the primary suspension and ran it ≈ 3 mm off centre
         // (issue 4). The transverse components pass through the axle's level: no roll moment.
-        let axial_on_pinion = report.mesh.force_on_pinion[1];
-        out.axle.moment[2] -= self.mesh.pitch_radius_gear() * axial_on_pinion;
-        housing_wrench.moment[2] -= self.mesh.pitch_radius_pinion() * axial_on_pinion;
+        let axial_on_pinion = mesh.force_on_pinion[1];
+        out.axle.moment[2] -= axial_on_pinion * self.mesh.pitch_radius_gear();
+        housing_wrench.moment[2] -= axial_on_pinion * self.mesh.pitch_radius_pinion();
         for i in 0..3 {
             f[HOUSING + i] += housing_wrench.force[i];
         }
@@ -660,21 +843,71 @@ impl DriveUnit {
         // δφ_h = δφ_w, δψ_h = δψ_w).
         out.axle.moment[0] += housing_wrench.moment[0];
         out.axle.moment[2] += housing_wrench.moment[2];
+
+        for (unit, report) in reports.iter_mut().enumerate().take(T::LANES) {
+            report.mesh = mesh.lane(unit);
+            report.coupling_torque = coupling.lane(unit);
+            report.coupling_twist = twist.lane(unit);
+            report.motor_mount_stretch = array3(|k| motor_mount_stretch[k].lane(unit));
+            report.bracket_stretch = array3(|k| bracket_stretch[k].lane(unit));
+            report.cage_angles = [
+                cages[0].lane(unit),
+                cages[1].lane(unit),
+                cages[2].lane(unit),
+                cages[3].lane(unit),
+                cages[4].lane(unit),
+            ];
+        }
+    }
+
+    /// Bearing `k` (0-based) of every unit at the ring deflection `defl` [m] (lane-wise): unit by
+    /// unit, each report gets its load and deflection; returns the force on the inner ring [N]
+    /// (lane-wise). Bearing 4 reuses bearing 3's load when the two are identical.
+    #[inline(always)]
+    fn bearing_lanes<T: Real>(
+        &self,
+        k: usize,
+        defl: [T; 3],
+        turns: &CageTurns<T>,
+        reports: &mut [DriveUnitReport],
+        kernel: LoopKernel,
+    ) -> [T; 3] {
+        for (unit, report) in reports.iter_mut().enumerate().take(T::LANES) {
+            let d = RingDeflection {
+                dx: defl[0].lane(unit),
+                dy: defl[1].lane(unit),
+                dz: defl[2].lane(unit),
+            };
+            report.bearings[k] = if k == 3 && self.identical_pinion_rollers {
+                report.bearings[2]
+            } else {
+                self.bearings[k].evaluate_on(&d, &turns.rotation(unit, k), kernel)
+            };
+            report.deflections[k] = d;
+        }
+        array3(|i| {
+            T::from_lanes(|unit| {
+                reports
+                    .get(unit)
+                    .map_or(f64::NAN, |r| r.bearings[k].force[i])
+            })
+        })
     }
 
     /// The purely torsional mesh (module doc, "Mesh models"): the full mesh's law evaluated with
     /// the pinion and gear centres at their nominal places and the angles relative to the
     /// housing, θ_p − β_h and θ_w + β_h [rad] (rates likewise [rad/s]). The returned
     /// `force_on_pinion` is the line-of-action resolution, which the caller does not apply.
-    pub fn torsional_mesh(
+    /// Lane-wise for `T = F64x4`.
+    pub fn torsional_mesh<T: Real>(
         &self,
-        pinion_angle: f64,
-        pinion_rate: f64,
-        gear_angle: f64,
-        gear_rate: f64,
-        housing_pitch: f64,
-        housing_pitch_rate: f64,
-    ) -> MeshForce {
+        pinion_angle: T,
+        pinion_rate: T,
+        gear_angle: T,
+        gear_rate: T,
+        housing_pitch: T,
+        housing_pitch_rate: T,
+    ) -> MeshForce<T> {
         let pinion = GearBodyState {
             angle: pinion_angle - housing_pitch,
             angular_velocity: pinion_rate - housing_pitch_rate,
@@ -785,6 +1018,104 @@ mod tests {
             // Control: the states load bearings (five bearings × 2000 states in all).
             assert!(
                 loaded > 2000,
+                "{model:?}: {loaded} loaded bearing evaluations"
+            );
+        }
+    }
+
+    /// Oracle: four separate [`DriveUnit::evaluate`] calls (each checked above against the
+    /// baseline build and the bearings alone). [`DriveUnit::evaluate_four`] of four units of
+    /// one build at four placements (axle positions ±1.25 m in the frame, different C-bracket
+    /// offsets) must give every force and every reported quantity bit for bit (tolerance
+    /// zero), over 1000 random loaded states with different states, axles, frames and torques
+    /// per unit, for both mesh models; the baseline build of the four-lane code
+    /// (`evaluate_four_portable` on the baseline element loops) must give them too.
+    #[test]
+    fn four_units_at_once_are_bit_identical_to_four_evaluations() {
+        let params = GearBearingParams::from_json(DEFAULT_PARAMETERS_JSON, "built-in").unwrap();
+        let mut uniform = crate::test_rng::uniform(0x0F0E_0D0C_0B0A_0908);
+        for model in [MeshModel::Full, MeshModel::Torsional] {
+            let units: [DriveUnit; 4] = array4(|i| {
+                let x = if i % 2 == 0 { 1.25 } else { -1.25 };
+                let mut u = DriveUnit::new(&params.drive_unit, [x, 0.0, 0.17], 78.5).unwrap();
+                u.set_mesh_model(model);
+                u.set_bracket_offset([1e-4 * i as f64, -2e-5, 3e-4 + 1e-5 * i as f64]);
+                u
+            });
+            assert!(units.iter().all(|u| u.same_build(&units[0])));
+            let (q0, qd0, axle0, rotation0) = driven_state();
+            let mut loaded = 0;
+            for _ in 0..1000 {
+                let mut q = [q0; 4];
+                let mut qd = [qd0; 4];
+                for (qi, qdi) in q.iter_mut().zip(qd.iter_mut()) {
+                    for (x, v) in qi.iter_mut().zip(qdi.iter_mut()) {
+                        *x += 4e-5 * (2.0 * uniform() - 1.0);
+                        *v += 0.05 * (2.0 * uniform() - 1.0);
+                    }
+                }
+                let axles = array4(|_| BodyMotion {
+                    translation: axle0
+                        .translation
+                        .map(|t| t + 1e-5 * (2.0 * uniform() - 1.0)),
+                    ..axle0
+                });
+                let frames = array4(|_| BodyMotion {
+                    translation: [1e-4 * uniform(), 0.0, 2e-3 * uniform()],
+                    rotation: [1e-4 * uniform(), -1e-4 * uniform(), 0.0],
+                    ..BodyMotion::default()
+                });
+                let rotation = array4(|_| rotation0 + 100.0 * uniform());
+                let torque = array4(|_| 2000.0 * uniform());
+                let inputs = array4(|i| DriveUnitInput {
+                    q: &q[i],
+                    qd: &qd[i],
+                    axle: &axles[i],
+                    axle_rotation: rotation[i],
+                    axle_rotation_rate: 30.0 + uniform(),
+                    frame: &frames[i],
+                    motor_torque: torque[i],
+                });
+                let mut four = (
+                    [DriveUnitForces::default(); 4],
+                    [DriveUnitReport::default(); 4],
+                );
+                let mut portable = four;
+                let mut one = four;
+                DriveUnit::evaluate_four(&units, &inputs, &mut four.0, &mut four.1);
+                DriveUnit::evaluate_four_portable(
+                    &units,
+                    &inputs,
+                    &mut portable.0,
+                    &mut portable.1,
+                    LoopKernel::portable(),
+                );
+                for (i, (u, input)) in units.iter().zip(&inputs).enumerate() {
+                    u.evaluate(
+                        input.q,
+                        input.qd,
+                        input.axle,
+                        input.axle_rotation,
+                        input.axle_rotation_rate,
+                        input.frame,
+                        input.motor_torque,
+                        &mut one.0[i],
+                        &mut one.1[i],
+                    );
+                }
+                // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
+                assert_eq!(format!("{four:?}"), format!("{one:?}"), "{model:?}");
+                assert_eq!(format!("{portable:?}"), format!("{one:?}"), "{model:?}");
+                loaded += one
+                    .1
+                    .iter()
+                    .flat_map(|r| r.bearings.iter())
+                    .filter(|b| b.loaded_elements > 0)
+                    .count();
+            }
+            // Control: the states load bearings (20 bearings × 1000 states in all).
+            assert!(
+                loaded > 4000,
                 "{model:?}: {loaded} loaded bearing evaluations"
             );
         }

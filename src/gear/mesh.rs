@@ -41,45 +41,66 @@
 
 use super::params::{HelicalGearParams, HelixHand, MeshStiffnessModel, PinionPosition};
 use super::GearError;
+use crate::mechanics::{array3, Real};
 use std::f64::consts::PI;
 
-/// Rigid-body state of the pinion or the gear wheel at its centre.
+/// Rigid-body state of the pinion or the gear wheel at its centre (`T = F64x4`: of four
+/// drive units, one per lane; see [`Real`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct GearBodyState {
+pub struct GearBodyState<T: Real = f64> {
     /// [X, Y, Z] displacement of the centre [m].
-    pub position: [f64; 3],
+    pub position: [T; 3],
     /// [Ẋ, Ẏ, Ż] velocity of the centre [m/s].
-    pub velocity: [f64; 3],
+    pub velocity: [T; 3],
     /// θ, rotation angle in the body's driving sense [rad] (absolute: the pinion's sets the mesh phase).
-    pub angle: f64,
+    pub angle: T,
     /// θ̇, rotation rate [rad/s].
-    pub angular_velocity: f64,
+    pub angular_velocity: T,
 }
 
-/// Result of one mesh evaluation.
+/// Result of one mesh evaluation (`T = F64x4`: of four, one per lane).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct MeshForce {
+pub struct MeshForce<T: Real = f64> {
     /// δ, compression along the normal line of action, static error removed [m].
-    pub compression: f64,
+    pub compression: T,
     /// δ̇, compression rate [m/s].
-    pub compression_rate: f64,
+    pub compression_rate: T,
     /// k_m(φ_m), current mesh stiffness [N/m].
-    pub stiffness: f64,
+    pub stiffness: T,
     /// True when |δ| > b (teeth in contact on either flank).
-    pub in_contact: bool,
+    pub in_contact: T::Mask,
     /// F_m = k·f(δ) + c_m·δ̇ in contact, 0 in the gap [N]; positive presses the drive flanks. Not
     /// clipped: the damping term can make it briefly tensile while the flanks separate.
-    pub force: f64,
+    pub force: T,
     /// [F_x, F_y, F_z] acting on the pinion [N]; the gear gets the opposite.
-    pub force_on_pinion: [f64; 3],
+    pub force_on_pinion: [T; 3],
     /// Torque on the pinion in its θ sense, −F_m·cos β_b·r_bp [N·m].
-    pub torque_on_pinion: f64,
+    pub torque_on_pinion: T,
     /// Torque on the gear in its θ sense, +F_m·cos β_b·r_bg [N·m].
-    pub torque_on_gear: f64,
+    pub torque_on_gear: T,
     /// DTE, (δ + e)/cos β_b: r_bp·θ_p − r_bg·θ_g plus the translations, in the transverse plane [m].
-    pub dynamic_transmission_error: f64,
+    pub dynamic_transmission_error: T,
     /// Current mesh frequency z_p·|θ̇_p|/(2π) [Hz].
-    pub mesh_frequency: f64,
+    pub mesh_frequency: T,
+}
+
+impl<T: Real> MeshForce<T> {
+    /// Lane `i` of a lane-wise result (of an `f64` one: itself).
+    #[inline]
+    pub fn lane(&self, i: usize) -> MeshForce {
+        MeshForce {
+            compression: self.compression.lane(i),
+            compression_rate: self.compression_rate.lane(i),
+            stiffness: self.stiffness.lane(i),
+            in_contact: T::mask_lane(self.in_contact, i),
+            force: self.force.lane(i),
+            force_on_pinion: array3(|k| self.force_on_pinion[k].lane(i)),
+            torque_on_pinion: self.torque_on_pinion.lane(i),
+            torque_on_gear: self.torque_on_gear.lane(i),
+            dynamic_transmission_error: self.dynamic_transmission_error.lane(i),
+            mesh_frequency: self.mesh_frequency.lane(i),
+        }
+    }
 }
 
 /// Transverse ε_α, overlap ε_β and total ε_γ contact ratios (dimensionless).
@@ -277,12 +298,14 @@ impl HelicalGearMesh {
     /// k_m(φ_m) = k_0 + Σ [a_s·cos(s·φ_m) + b_s·sin(s·φ_m)] [N/m] at mesh phase `mesh_phase`
     /// φ_m = z_p·θ_p [rad]. One [`crate::mechanics::sin_cos`]; higher harmonics by angle
     /// addition.
-    pub fn mesh_stiffness(&self, mesh_phase: f64) -> f64 {
-        let (sin1, cos1) = crate::mechanics::sin_cos(mesh_phase);
+    /// Lane-wise for `T = F64x4` (one phase per lane).
+    #[inline(always)]
+    pub fn mesh_stiffness<T: Real>(&self, mesh_phase: T) -> T {
+        let (sin1, cos1) = mesh_phase.sin_cos();
         let (mut sin_s, mut cos_s) = (sin1, cos1);
-        let mut k = self.mean_stiffness;
+        let mut k = T::splat(self.mean_stiffness);
         for &(a, b) in &self.harmonics {
-            k += a * cos_s + b * sin_s;
+            k += cos_s * a + sin_s * b;
             let next_cos = cos_s * cos1 - sin_s * sin1;
             sin_s = sin_s * cos1 + cos_s * sin1;
             cos_s = next_cos;
@@ -291,41 +314,46 @@ impl HelicalGearMesh {
     }
 
     /// f(δ), the backlash function: δ − b above the gap, 0 inside, δ + b below [m].
-    pub fn backlash_function(&self, compression: f64) -> f64 {
+    #[inline(always)]
+    pub fn backlash_function<T: Real>(&self, compression: T) -> T {
         let b = self.half_backlash;
-        if compression > b {
-            compression - b
-        } else if compression < -b {
-            compression + b
-        } else {
-            0.0
-        }
+        T::select(
+            compression.gt(T::splat(b)),
+            compression - b,
+            T::select(compression.lt(T::splat(-b)), compression + b, T::splat(0.0)),
+        )
     }
 
     /// Mesh force between `pinion` and `gear` (sign conventions in the module doc). Allocation-free.
-    pub fn evaluate(&self, pinion: &GearBodyState, gear: &GearBodyState) -> MeshForce {
+    /// Lane-wise for `T = F64x4` (four pairs, one per lane; each lane bit-identical to the `f64`
+    /// evaluation of its pair: products are written state × constant, which is the same IEEE
+    /// product as constant × state).
+    #[inline(always)]
+    pub fn evaluate<T: Real>(
+        &self,
+        pinion: &GearBodyState<T>,
+        gear: &GearBodyState<T>,
+    ) -> MeshForce<T> {
         let n = &self.line_of_action;
-        let dot = |p: &[f64; 3], g: &[f64; 3]| -> f64 {
-            n.iter()
-                .zip(p.iter().zip(g))
-                .map(|(n, (p, g))| n * (p - g))
-                .sum()
+        // Σ n_i·(p_i − g_i) in index order (what `Iterator::sum` did: −0 + x is x).
+        let dot = |p: &[T; 3], g: &[T; 3]| -> T {
+            (p[0] - g[0]) * n[0] + (p[1] - g[1]) * n[1] + (p[2] - g[2]) * n[2]
         };
         let translation = dot(&pinion.position, &gear.position);
         let translation_rate = dot(&pinion.velocity, &gear.velocity);
         let (r_bp, r_bg) = (self.base_radius_pinion, self.base_radius_gear);
-        let rotation = r_bp * pinion.angle - r_bg * gear.angle;
-        let rotation_rate = r_bp * pinion.angular_velocity - r_bg * gear.angular_velocity;
+        let rotation = pinion.angle * r_bp - gear.angle * r_bg;
+        let rotation_rate = pinion.angular_velocity * r_bp - gear.angular_velocity * r_bg;
         let approach = translation + rotation * self.cos_base_helix;
         let compression = approach - self.static_transmission_error;
         let compression_rate = translation_rate + rotation_rate * self.cos_base_helix;
-        let stiffness = self.mesh_stiffness(self.pinion_teeth * pinion.angle);
-        let in_contact = compression.abs() > self.half_backlash;
-        let force = if in_contact {
-            stiffness * self.backlash_function(compression) + self.damping * compression_rate
-        } else {
-            0.0
-        };
+        let stiffness = self.mesh_stiffness(pinion.angle * self.pinion_teeth);
+        let in_contact = compression.abs().gt(T::splat(self.half_backlash));
+        let force = T::select(
+            in_contact,
+            stiffness * self.backlash_function(compression) + compression_rate * self.damping,
+            T::splat(0.0),
+        );
         let transverse_force = force * self.cos_base_helix;
         MeshForce {
             compression,
@@ -337,7 +365,7 @@ impl HelicalGearMesh {
             torque_on_pinion: -transverse_force * r_bp,
             torque_on_gear: transverse_force * r_bg,
             dynamic_transmission_error: approach / self.cos_base_helix,
-            mesh_frequency: self.pinion_teeth * pinion.angular_velocity.abs() / (2.0 * PI),
+            mesh_frequency: pinion.angular_velocity.abs() * self.pinion_teeth / (2.0 * PI),
         }
     }
 

@@ -78,9 +78,17 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     // False for NaN too, which then takes the std path.
     let in_fast_range = x.abs() <= FAST_RANGE;
     if !in_fast_range {
-        return x.sin_cos();
+        return std_sin_cos(x);
     }
     sin_cos_fast(x)
+}
+
+/// `f64::sin_cos` out of line: the rare path stays behind its branch (LLVM may otherwise
+/// hoist the libm call, which it treats as free of side effects, and run it on every call).
+#[cold]
+#[inline(never)]
+fn std_sin_cos(x: f64) -> (f64, f64) {
+    x.sin_cos()
 }
 
 /// Angles per call of [`sin_cos_lanes`]: four f64 fill one AVX2 register.
@@ -128,7 +136,7 @@ fn redo_outside_fast_range(
     for ((xi, s), c) in x.iter().zip(&mut sin).zip(&mut cos) {
         // NaN is outside too.
         if xi.abs() > FAST_RANGE || xi.is_nan() {
-            (*s, *c) = xi.sin_cos();
+            (*s, *c) = std_sin_cos(*xi);
         }
     }
     (sin, cos)

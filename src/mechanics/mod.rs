@@ -8,8 +8,10 @@
 //! r × F to the rotations (the transpose of the same map, so elastic elements stay conservative).
 
 mod angle;
+mod real;
 pub(crate) use angle::sin_cos_lanes_inline;
 pub use angle::{sin_cos, sin_cos_lanes, ANGLE_LANES};
+pub use real::{array3, array4, F64x4, Real};
 
 /// `s` cut or NaN-padded to `N` entries: a state read off a slice of the wrong length reads NaN
 /// where it has no entry, which the step's finiteness check reports (the cold path of the
@@ -38,7 +40,7 @@ pub const YAW: usize = 5;
 
 /// Cross product a × b.
 #[inline]
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -46,23 +48,24 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// Position and velocity of a rigid body for small rotations.
+/// Position and velocity of a rigid body for small rotations (`T = F64x4`: of four bodies, one
+/// per lane; see [`Real`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct BodyMotion {
+pub struct BodyMotion<T: Real = f64> {
     /// [X, Y, Z] of the reference point [m].
-    pub translation: [f64; 3],
+    pub translation: [T; 3],
     /// [φ, β, ψ] [rad] (for a wheelset β is left 0 here: its spin moves no axle point).
-    pub rotation: [f64; 3],
+    pub rotation: [T; 3],
     /// Velocity of the reference point [m/s].
-    pub velocity: [f64; 3],
+    pub velocity: [T; 3],
     /// Rotation rates [rad/s] (spin excluded for a wheelset, as above).
-    pub rotation_rate: [f64; 3],
+    pub rotation_rate: [T; 3],
 }
 
-impl BodyMotion {
+impl<T: Real> BodyMotion<T> {
     /// Displacement and velocity of the body-fixed point at offset `r` [m] from the reference point.
     #[inline]
-    pub fn point(&self, r: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    pub fn point(&self, r: [T; 3]) -> ([T; 3], [T; 3]) {
         let dr = cross(self.rotation, r);
         let dv = cross(self.rotation_rate, r);
         (
@@ -80,12 +83,12 @@ impl BodyMotion {
     }
 }
 
-impl BodyMotion {
+impl<T: Real> BodyMotion<T> {
     /// [`Self::point`] for an offset (x, 0, 0) on the body's X axis [m], without the products
     /// by the zero entries: the same numbers as `point([x, 0.0, 0.0])` (a·0 is ±0 and adding ±0
     /// changes no nonzero value), except possibly the sign of a zero result.
     #[inline]
-    pub fn point_on_x(&self, x: f64) -> ([f64; 3], [f64; 3]) {
+    pub fn point_on_x(&self, x: f64) -> ([T; 3], [T; 3]) {
         let (t, w, v, dw) = (
             self.translation,
             self.rotation,
@@ -100,7 +103,7 @@ impl BodyMotion {
 
     /// [`Self::point`] for an offset (0, y, 0) on the body's Y axis [m], as [`Self::point_on_x`].
     #[inline]
-    pub fn point_on_y(&self, y: f64) -> ([f64; 3], [f64; 3]) {
+    pub fn point_on_y(&self, y: f64) -> ([T; 3], [T; 3]) {
         let (t, w, v, dw) = (
             self.translation,
             self.rotation,
@@ -114,17 +117,18 @@ impl BodyMotion {
     }
 }
 
-/// Generalized forces on one rigid body: [F_x, F_y, F_z] [N] and [M_x, M_y, M_z] [N·m].
+/// Generalized forces on one rigid body: [F_x, F_y, F_z] [N] and [M_x, M_y, M_z] [N·m]
+/// (`T = F64x4`: on four bodies, one per lane).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Wrench {
-    pub force: [f64; 3],
-    pub moment: [f64; 3],
+pub struct Wrench<T: Real = f64> {
+    pub force: [T; 3],
+    pub moment: [T; 3],
 }
 
-impl Wrench {
+impl<T: Real> Wrench<T> {
     /// Adds force `f` [N] applied at body offset `r` [m].
     #[inline]
-    pub fn add_at(&mut self, r: [f64; 3], f: [f64; 3]) {
+    pub fn add_at(&mut self, r: [T; 3], f: [T; 3]) {
         let m = cross(r, f);
         for i in 0..3 {
             self.force[i] += f[i];
@@ -135,35 +139,35 @@ impl Wrench {
     /// [`Self::add_at`] for an offset (x, 0, 0) [m]: r × F = (0, −x·F_z, x·F_y), the same numbers
     /// (but the sign of a zero) without the products by zero.
     #[inline]
-    pub fn add_at_x(&mut self, x: f64, f: [f64; 3]) {
+    pub fn add_at_x(&mut self, x: f64, f: [T; 3]) {
         for (total, fi) in self.force.iter_mut().zip(f) {
             *total += fi;
         }
-        self.moment[1] -= x * f[2];
-        self.moment[2] += x * f[1];
+        self.moment[1] -= f[2] * x;
+        self.moment[2] += f[1] * x;
     }
 
     /// [`Self::add_at`] for an offset (0, y, 0) [m]: r × F = (y·F_z, 0, −y·F_x); the Y moment is
     /// left as it is (a spin slot stays untouched).
     #[inline]
-    pub fn add_at_y(&mut self, y: f64, f: [f64; 3]) {
+    pub fn add_at_y(&mut self, y: f64, f: [T; 3]) {
         for (total, fi) in self.force.iter_mut().zip(f) {
             *total += fi;
         }
-        self.moment[0] += y * f[2];
-        self.moment[2] -= y * f[0];
+        self.moment[0] += f[2] * y;
+        self.moment[2] -= f[0] * y;
     }
 
     /// Adds a pure moment [N·m].
     #[inline]
-    pub fn add_moment(&mut self, m: [f64; 3]) {
+    pub fn add_moment(&mut self, m: [T; 3]) {
         for (a, b) in self.moment.iter_mut().zip(m) {
             *a += b;
         }
     }
 
     /// The wrench as [F_x, F_y, F_z, M_x, M_y, M_z].
-    pub fn as_array(&self) -> [f64; 6] {
+    pub fn as_array(&self) -> [T; 6] {
         [
             self.force[0],
             self.force[1],
@@ -188,12 +192,8 @@ impl SpringDamper {
     /// Force on body b from the element joining point a (displacement `ua`, velocity `va`) to
     /// point b (`ub`, `vb`): F_b = K·(u_a − u_b) + C·(v_a − v_b); body a gets −F_b.
     #[inline]
-    pub fn force_on_b(&self, ua: [f64; 3], va: [f64; 3], ub: [f64; 3], vb: [f64; 3]) -> [f64; 3] {
-        let mut f = [0.0; 3];
-        for i in 0..3 {
-            f[i] = self.stiffness[i] * (ua[i] - ub[i]) + self.damping[i] * (va[i] - vb[i]);
-        }
-        f
+    pub fn force_on_b<T: Real>(&self, ua: [T; 3], va: [T; 3], ub: [T; 3], vb: [T; 3]) -> [T; 3] {
+        array3(|i| (ua[i] - ub[i]) * self.stiffness[i] + (va[i] - vb[i]) * self.damping[i])
     }
 
     /// Elastic energy stored for a relative displacement `du` [J].

@@ -5,10 +5,10 @@ use super::params::VehicleTrackParams;
 use super::slab::{RailMotion, SlabCoupling};
 use super::suspension::{anti_roll_moment, MaxwellDamper};
 use super::*;
-use crate::drive_unit::{self, DriveUnit, DriveUnitForces, DriveUnitReport};
+use crate::drive_unit::{self, DriveUnit, DriveUnitForces, DriveUnitInput, DriveUnitReport};
 use crate::fmi::model::ModelError;
 use crate::integrator::SecondOrderSystem;
-use crate::mechanics::{nan_padded, BodyMotion, SpringDamper, Wrench};
+use crate::mechanics::{array4, nan_padded, BodyMotion, SpringDamper, Wrench};
 use crate::models::excitation::IrregularitySource;
 use crate::models::wheelset::{
     wheelset_forces, WheelRailContact, WheelReport, WheelsetContactForces, WheelsetState,
@@ -207,6 +207,12 @@ pub struct System {
     pub(crate) p: VehicleTrackParams,
     pub(crate) layout: Layout,
     pub(crate) units: [DriveUnit; 4],
+    /// The four units are of one build ([`DriveUnit::same_build`]; set when the system is
+    /// built, which is the only place their build is chosen), so they are evaluated together,
+    /// four lanes wide ([`DriveUnit::evaluate_four`]); otherwise one by one. Absent in a state
+    /// written before it existed: false (one by one; the same numbers).
+    #[serde(default)]
+    pub(crate) uniform_units: bool,
     pub(crate) contact: WheelRailContact,
     pub(crate) davis: DavisResistance,
     pub(crate) yaw_damper: MaxwellDamper,
@@ -315,10 +321,12 @@ impl System {
             stiffness: [p.traction_rod.stiffness, 0.0, 0.0],
             damping: [p.traction_rod.damping, 0.0, 0.0],
         };
+        let uniform_units = units.iter().all(|u| u.same_build(&units[0]));
         System {
             p,
             layout,
             units,
+            uniform_units,
             contact,
             davis,
             yaw_damper,
@@ -388,8 +396,8 @@ impl System {
 
         // 1. Kinematics.
         let carbody = rigid_motion(x, v, CARBODY);
-        let bogies = BOGIES.map(|b| rigid_motion(x, v, b));
-        let axles = WHEELSETS.map(|w| axle_motion(x, v, w));
+        let bogies = [rigid_motion(x, v, BOGIES[0]), rigid_motion(x, v, BOGIES[1])];
+        let axles = array4(|w| axle_motion(x, v, WHEELSETS[w]));
         let speed = v.get(DISTANCE).copied().unwrap_or(f64::NAN);
         let at = |s: &[f64], i: usize| s.get(i).copied().unwrap_or(f64::NAN);
 
@@ -528,25 +536,44 @@ impl System {
 
         // 5–6. Mesh and bearing forces: the four drive units (with their couplings, motor
         // mounts and C-brackets).
-        for (w, unit) in self.units.iter().enumerate() {
+        let inputs: [DriveUnitInput; 4] = array4(|w| {
             let base = UNITS[w];
-            let (q, qd) = (
-                x.get(base..base + drive_unit::DOF).unwrap_or(&[]),
-                v.get(base..base + drive_unit::DOF).unwrap_or(&[]),
-            );
-            let b = BOGIE_OF_WHEELSET[w];
             let wb = WHEELSETS[w] + 4;
-            unit.evaluate(
-                q,
-                qd,
-                &axles[w],
-                at(x, wb),
-                at(v, wb),
-                &bogies[b],
-                self.motor_torque[w],
-                &mut s.unit_forces[w],
-                &mut s.unit_reports[w],
+            DriveUnitInput {
+                q: x.get(base..base + drive_unit::DOF).unwrap_or(&[]),
+                qd: v.get(base..base + drive_unit::DOF).unwrap_or(&[]),
+                axle: &axles[w],
+                axle_rotation: at(x, wb),
+                axle_rotation_rate: at(v, wb),
+                frame: &bogies[BOGIE_OF_WHEELSET[w]],
+                motor_torque: self.motor_torque[w],
+            }
+        });
+        if self.uniform_units {
+            DriveUnit::evaluate_four(
+                &self.units,
+                &inputs,
+                &mut s.unit_forces,
+                &mut s.unit_reports,
             );
+        } else {
+            for (w, (unit, i)) in self.units.iter().zip(&inputs).enumerate() {
+                unit.evaluate(
+                    i.q,
+                    i.qd,
+                    i.axle,
+                    i.axle_rotation,
+                    i.axle_rotation_rate,
+                    i.frame,
+                    i.motor_torque,
+                    &mut s.unit_forces[w],
+                    &mut s.unit_reports[w],
+                );
+            }
+        }
+        for w in 0..4 {
+            let base = UNITS[w];
+            let b = BOGIE_OF_WHEELSET[w];
             let uf = &s.unit_forces[w];
             if let Some(own) = f.get_mut(base..base + drive_unit::DOF) {
                 own.copy_from_slice(&uf.own);
