@@ -33,8 +33,6 @@ pub struct BearingLoad {
     /// [M_x, M_y, M_z] on the inner ring about the bearing centre [N·m], from the axial
     /// components of the element forces acting at the pitch radius (M_y = 0).
     pub moment: [f64; 3],
-    /// √(F_x² + F_z²) [N].
-    pub radial_force: f64,
     /// F_y on the inner ring [N] (signed).
     pub axial_force: f64,
     /// max_j Q_j over all contacts [N].
@@ -44,11 +42,17 @@ pub struct BearingLoad {
 }
 
 impl BearingLoad {
+    /// √(F_x² + F_z²), the radial force [N]: formed when asked for (for outputs), not in
+    /// every evaluation, where nothing needs it.
+    #[inline]
+    pub fn radial_force(&self) -> f64 {
+        radial_magnitude(self.force[0], self.force[2])
+    }
+
     fn not_a_number() -> Self {
         BearingLoad {
             force: [f64::NAN; 3],
             moment: [f64::NAN; 3],
-            radial_force: f64::NAN,
             axial_force: f64::NAN,
             max_element_force: f64::NAN,
             loaded_elements: 0,
@@ -447,7 +451,6 @@ impl RollingBearing {
         BearingLoad {
             force: [force_x, force_y, force_z],
             moment: [moment_x, 0.0, moment_z],
-            radial_force: radial_magnitude(force_x, force_z),
             axial_force: force_y,
             max_element_force: sums.max_force,
             loaded_elements: sums.loaded,
@@ -1155,7 +1158,7 @@ mod unit_tests {
                         .chain(&l.moment)
                         .map(|x| x.to_bits())
                         .collect();
-                    v.extend([l.radial_force.to_bits(), l.max_element_force.to_bits()]);
+                    v.extend([l.radial_force().to_bits(), l.max_element_force.to_bits()]);
                     v.push(l.loaded_elements as u64);
                     v
                 };

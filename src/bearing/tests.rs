@@ -155,7 +155,7 @@ fn stribeck_constant_at_zero_clearance() {
                 },
                 cage,
             );
-            assert!((load.radial_force / radial_force - 1.0).abs() < 1e-9);
+            assert!((load.radial_force() / radial_force - 1.0).abs() < 1e-9);
             assert!(
                 load.force[2] < 0.0,
                 "the inner ring is pushed back towards −Z"
@@ -363,9 +363,9 @@ fn element_pitch_rotation_leaves_load_unchanged() {
         };
         let cage = 0.37;
         let load = bearing.evaluate(&deflection, cage);
-        assert!(load.radial_force > 1000.0);
+        assert!(load.radial_force() > 1000.0);
         let shifted = bearing.evaluate(&deflection, cage + pitch);
-        let scale = load.radial_force + load.axial_force.abs();
+        let scale = load.radial_force() + load.axial_force.abs();
         for k in 0..3 {
             assert!((shifted.force[k] - load.force[k]).abs() < 1e-9 * scale);
         }
@@ -414,7 +414,7 @@ fn opposed_tapered_roller_pair_gives_opposite_axial_forces() {
     };
     let c = second.evaluate(&mirrored, 0.1);
     assert!((a.axial_force + c.axial_force).abs() < 1e-9 * a.axial_force.abs());
-    assert!((a.radial_force - c.radial_force).abs() < 1e-9 * a.radial_force);
+    assert!((a.radial_force() - c.radial_force()).abs() < 1e-9 * a.radial_force());
     let pushed = RingDeflection {
         dx: 0.0,
         dy: 100e-6,
@@ -424,7 +424,7 @@ fn opposed_tapered_roller_pair_gives_opposite_axial_forces() {
     let carried = second.evaluate(&pushed, 0.1);
     assert!(carried.axial_force < -1000.0);
     assert_eq!(carried.loaded_elements, 34);
-    assert!(carried.radial_force < 1e-9 * carried.axial_force.abs());
+    assert!(carried.radial_force() < 1e-9 * carried.axial_force.abs());
 }
 
 /// Oracle: the FPCB's two contact directions make it carry axial load both ways with the
@@ -448,7 +448,9 @@ fn four_point_ball_carries_axial_load_both_ways() {
     assert!(forward.axial_force < -1000.0);
     assert!(backward.axial_force > 1000.0);
     assert!((forward.axial_force + backward.axial_force).abs() < 1e-9 * forward.axial_force.abs());
-    assert!((forward.radial_force - backward.radial_force).abs() < 1e-9 * forward.radial_force);
+    assert!(
+        (forward.radial_force() - backward.radial_force()).abs() < 1e-9 * forward.radial_force()
+    );
 }
 
 /// Oracle: continuity. Sweeping the cage through one pitch makes elements enter and leave
@@ -523,7 +525,7 @@ fn element_forces_sum_to_resultant() {
             moment[2] += radius * cos * axial;
             largest = largest.max(contact.force);
         }
-        let scale = load.radial_force + load.axial_force.abs();
+        let scale = load.radial_force() + load.axial_force.abs();
         for k in 0..3 {
             assert!(
                 (force[k] - load.force[k]).abs() < 1e-10 * scale,
@@ -580,7 +582,7 @@ fn force_is_minus_gradient_of_elastic_energy() {
         };
         for k in 0..3 {
             let gradient = (energy(shifted(k, 1.0)) - energy(shifted(k, -1.0))) / (2.0 * h);
-            let scale = load.radial_force + load.axial_force.abs();
+            let scale = load.radial_force() + load.axial_force.abs();
             assert!(
                 (load.force[k] + gradient).abs() < 1e-6 * scale,
                 "{:?} axis {k}: {} vs {}",
@@ -689,7 +691,7 @@ fn non_finite_input_gives_nan_load() {
     assert!(load.force.iter().all(|f| f.is_nan()));
     assert!(bearing
         .evaluate(&RingDeflection::default(), f64::INFINITY)
-        .radial_force
+        .radial_force()
         .is_nan());
 }
 

@@ -675,7 +675,7 @@ impl GearBearing {
         for (k, (radial, axial, emax, ox, oz)) in bearing_vrs.into_iter().enumerate() {
             let load = &s.unit_report.bearings[k];
             let defl = &s.unit_report.deflections[k];
-            vars.set_real(radial, load.radial_force)?;
+            vars.set_real(radial, load.radial_force())?;
             if let Some(axial) = axial {
                 vars.set_real(axial, load.axial_force)?;
             }

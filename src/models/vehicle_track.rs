@@ -577,7 +577,7 @@ impl VehicleTrack {
                 .into_iter()
                 .zip(report.bearings.iter().zip(&report.deflections))
             {
-                vars.set_real(radial + o, load.radial_force)?;
+                vars.set_real(radial + o, load.radial_force())?;
                 if let Some(axial) = axial {
                     vars.set_real(axial + o, load.axial_force)?;
                 }
