@@ -210,18 +210,18 @@ fn vector_lanes(v: [[f64; 3]; 4]) -> [F64x4; 3] {
 
 /// The arguments of one unit's [`DriveUnit::evaluate`], for [`DriveUnit::evaluate_four`].
 #[derive(Clone, Copy, Debug)]
-pub struct DriveUnitInput<'a> {
+pub(crate) struct DriveUnitInput<'a> {
     /// The unit's 12 coordinates and their rates.
-    pub q: &'a [f64],
-    pub qd: &'a [f64],
+    pub(crate) q: &'a [f64],
+    pub(crate) qd: &'a [f64],
     /// The axle's motion, its rotation θ_w [rad] and rate [rad/s].
-    pub axle: &'a BodyMotion,
-    pub axle_rotation: f64,
-    pub axle_rotation_rate: f64,
+    pub(crate) axle: &'a BodyMotion,
+    pub(crate) axle_rotation: f64,
+    pub(crate) axle_rotation_rate: f64,
     /// The frame's motion.
-    pub frame: &'a BodyMotion,
+    pub(crate) frame: &'a BodyMotion,
     /// Traction torque on the rotor [N·m].
-    pub motor_torque: f64,
+    pub(crate) motor_torque: f64,
 }
 
 /// What tells the units of one build apart (`T = F64x4`: four units, one per lane): where the
@@ -376,10 +376,16 @@ impl DriveUnit {
 
     /// Where the C-bracket meets the frame, in frame axes [m].
     pub fn bracket_in_frame(&self) -> [f64; 3] {
+        self.bracket_point(self.axle_in_frame)
+    }
+
+    /// The C-bracket's frame point for an axle at `axle_in_frame` [m] (lane-wise for F64x4).
+    #[inline(always)]
+    fn bracket_point<T: Real>(&self, axle_in_frame: [T; 3]) -> [T; 3] {
         [
-            self.axle_in_frame[0] + self.params.c_bracket_offset_x,
-            self.axle_in_frame[1] + self.params.gear_lateral_offset,
-            self.axle_in_frame[2],
+            axle_in_frame[0] + self.params.c_bracket_offset_x,
+            axle_in_frame[1] + self.params.gear_lateral_offset,
+            axle_in_frame[2],
         ]
     }
 
@@ -494,17 +500,19 @@ impl DriveUnit {
     }
 
     /// [`DriveUnit::evaluate`] of four units of one build (see [`DriveUnit::same_build`]; the
-    /// caller checks it) at once: unit i with `inputs[i]`, its forces into `out[i]` and its
+    /// caller, the car's assembly, checks it once: every unit is evaluated with `units[0]`'s
+    /// build and its own placement) at once: unit i with `inputs[i]`, its forces into `out[i]` and its
     /// report into `reports[i]`. The kinematics, couplings, mesh and load placing run four
     /// lanes wide (AVX2 when the CPU has it); every number is bit-identical to four separate
     /// [`DriveUnit::evaluate`] calls (tested).
     #[inline]
-    pub fn evaluate_four(
+    pub(crate) fn evaluate_four(
         units: &[DriveUnit; 4],
         inputs: &[DriveUnitInput; 4],
         out: &mut [DriveUnitForces; 4],
         reports: &mut [DriveUnitReport; 4],
     ) {
+        debug_assert!(units.iter().all(|u| u.same_build(&units[0])));
         let kernel = LoopKernel::detect();
         #[cfg(target_arch = "x86_64")]
         {
@@ -726,11 +734,7 @@ impl DriveUnit {
 
         // C-bracket: housing point at (l_c, 0, 0) from the axle; frame point at the same place.
         let lc = p.c_bracket_offset_x;
-        let hang_in_frame = [
-            axle_in_frame[0] + lc,
-            axle_in_frame[1] + p.gear_lateral_offset,
-            axle_in_frame[2],
-        ];
+        let hang_in_frame = self.bracket_point(axle_in_frame);
         let (ufc, vfc) = frame.point(hang_in_frame);
         let (uhc, vhc) = housing.point_on_x(lc);
         let o = placement.bracket_offset;
