@@ -971,41 +971,31 @@ mod tests {
         for model in [MeshModel::Full, MeshModel::Torsional] {
             let mut unit = DriveUnit::new(&params.drive_unit, [0.0, 0.0, 0.17], 78.5).unwrap();
             unit.set_mesh_model(model);
-            let (q0, qd0, axle, axle_rotation) = driven_state();
             let mut loaded = 0;
             for _ in 0..2000 {
-                let (mut q, mut qd) = (q0, qd0);
-                for (x, v) in q.iter_mut().zip(qd.iter_mut()) {
-                    *x += 4e-5 * (2.0 * uniform() - 1.0);
-                    *v += 0.05 * (2.0 * uniform() - 1.0);
-                }
-                let rotation = axle_rotation + 100.0 * uniform();
-                let frame = BodyMotion {
-                    translation: [1e-4 * uniform(), 0.0, 2e-3 * uniform()],
-                    ..BodyMotion::default()
-                };
-                let torque = 2000.0 * uniform();
+                let s = RandomState::draw(&mut uniform);
                 let mut fast = (DriveUnitForces::default(), DriveUnitReport::default());
                 let mut base = fast;
+                let i = s.input();
                 unit.evaluate(
-                    &q,
-                    &qd,
-                    &axle,
-                    rotation,
-                    30.0,
-                    &frame,
-                    torque,
+                    i.q,
+                    i.qd,
+                    i.axle,
+                    i.axle_rotation,
+                    i.axle_rotation_rate,
+                    i.frame,
+                    i.motor_torque,
                     &mut fast.0,
                     &mut fast.1,
                 );
                 unit.evaluate_portable(
-                    &q,
-                    &qd,
-                    &axle,
-                    rotation,
-                    30.0,
-                    &frame,
-                    torque,
+                    i.q,
+                    i.qd,
+                    i.axle,
+                    i.axle_rotation,
+                    i.axle_rotation_rate,
+                    i.frame,
+                    i.motor_torque,
                     &mut base.0,
                     &mut base.1,
                     LoopKernel::portable(),
@@ -1047,39 +1037,10 @@ mod tests {
                 u
             });
             assert!(units.iter().all(|u| u.same_build(&units[0])));
-            let (q0, qd0, axle0, rotation0) = driven_state();
             let mut loaded = 0;
             for _ in 0..1000 {
-                let mut q = [q0; 4];
-                let mut qd = [qd0; 4];
-                for (qi, qdi) in q.iter_mut().zip(qd.iter_mut()) {
-                    for (x, v) in qi.iter_mut().zip(qdi.iter_mut()) {
-                        *x += 4e-5 * (2.0 * uniform() - 1.0);
-                        *v += 0.05 * (2.0 * uniform() - 1.0);
-                    }
-                }
-                let axles = array4(|_| BodyMotion {
-                    translation: axle0
-                        .translation
-                        .map(|t| t + 1e-5 * (2.0 * uniform() - 1.0)),
-                    ..axle0
-                });
-                let frames = array4(|_| BodyMotion {
-                    translation: [1e-4 * uniform(), 0.0, 2e-3 * uniform()],
-                    rotation: [1e-4 * uniform(), -1e-4 * uniform(), 0.0],
-                    ..BodyMotion::default()
-                });
-                let rotation = array4(|_| rotation0 + 100.0 * uniform());
-                let torque = array4(|_| 2000.0 * uniform());
-                let inputs = array4(|i| DriveUnitInput {
-                    q: &q[i],
-                    qd: &qd[i],
-                    axle: &axles[i],
-                    axle_rotation: rotation[i],
-                    axle_rotation_rate: 30.0 + uniform(),
-                    frame: &frames[i],
-                    motor_torque: torque[i],
-                });
+                let states = array4(|_| RandomState::draw(&mut uniform));
+                let inputs = array4(|i| states[i].input());
                 let mut four = (
                     [DriveUnitForces::default(); 4],
                     [DriveUnitReport::default(); 4],
@@ -1219,6 +1180,57 @@ mod tests {
 
     /// A state with the teeth in contact under drive: pinion ahead of the gear by 60 µm along
     /// the line of action (beyond the 0.1 mm half backlash), small displacements elsewhere.
+    /// A random loaded state around [`driven_state`] for the bit-identity tests: coordinates
+    /// ±40 µm (angles ±40 µrad) and rates ±0.05 off it, the axle displaced by up to ±10 µm,
+    /// its rotation anywhere in 100 rad, the frame displaced and tilted, a torque up to 2 kN·m.
+    struct RandomState {
+        q: [f64; DOF],
+        qd: [f64; DOF],
+        axle: BodyMotion,
+        axle_rotation: f64,
+        axle_rotation_rate: f64,
+        frame: BodyMotion,
+        motor_torque: f64,
+    }
+
+    impl RandomState {
+        fn draw(uniform: &mut impl FnMut() -> f64) -> RandomState {
+            let (mut q, mut qd, axle, rotation) = driven_state();
+            for (x, v) in q.iter_mut().zip(qd.iter_mut()) {
+                *x += 4e-5 * (2.0 * uniform() - 1.0);
+                *v += 0.05 * (2.0 * uniform() - 1.0);
+            }
+            RandomState {
+                q,
+                qd,
+                axle: BodyMotion {
+                    translation: axle.translation.map(|t| t + 1e-5 * (2.0 * uniform() - 1.0)),
+                    ..axle
+                },
+                axle_rotation: rotation + 100.0 * uniform(),
+                axle_rotation_rate: 30.0 + uniform(),
+                frame: BodyMotion {
+                    translation: [1e-4 * uniform(), 0.0, 2e-3 * uniform()],
+                    rotation: [1e-4 * uniform(), -1e-4 * uniform(), 0.0],
+                    ..BodyMotion::default()
+                },
+                motor_torque: 2000.0 * uniform(),
+            }
+        }
+
+        fn input(&self) -> DriveUnitInput<'_> {
+            DriveUnitInput {
+                q: &self.q,
+                qd: &self.qd,
+                axle: &self.axle,
+                axle_rotation: self.axle_rotation,
+                axle_rotation_rate: self.axle_rotation_rate,
+                frame: &self.frame,
+                motor_torque: self.motor_torque,
+            }
+        }
+    }
+
     fn driven_state() -> ([f64; DOF], [f64; DOF], BodyMotion, f64) {
         let mut q = [0.0; DOF];
         let mut qd = [0.0; DOF];
