@@ -487,6 +487,27 @@ impl DriveUnit {
         );
     }
 
+    /// [`DriveUnit::evaluate`] with its arguments in one [`DriveUnitInput`].
+    #[inline]
+    pub(crate) fn evaluate_input(
+        &self,
+        i: &DriveUnitInput,
+        out: &mut DriveUnitForces,
+        report: &mut DriveUnitReport,
+    ) {
+        self.evaluate(
+            i.q,
+            i.qd,
+            i.axle,
+            i.axle_rotation,
+            i.axle_rotation_rate,
+            i.frame,
+            i.motor_torque,
+            out,
+            report,
+        );
+    }
+
     /// True when `other` is built like this unit (same parameters, mesh, bearings and mesh
     /// model) and may differ only in its placement (where its axle sits in the frame, its
     /// C-bracket offset): the condition for [`DriveUnit::evaluate_four`].
@@ -977,17 +998,7 @@ mod tests {
                 let mut fast = (DriveUnitForces::default(), DriveUnitReport::default());
                 let mut base = fast;
                 let i = s.input();
-                unit.evaluate(
-                    i.q,
-                    i.qd,
-                    i.axle,
-                    i.axle_rotation,
-                    i.axle_rotation_rate,
-                    i.frame,
-                    i.motor_torque,
-                    &mut fast.0,
-                    &mut fast.1,
-                );
+                unit.evaluate_input(&i, &mut fast.0, &mut fast.1);
                 unit.evaluate_portable(
                     i.q,
                     i.qd,
@@ -1056,17 +1067,7 @@ mod tests {
                     LoopKernel::portable(),
                 );
                 for (i, (u, input)) in units.iter().zip(&inputs).enumerate() {
-                    u.evaluate(
-                        input.q,
-                        input.qd,
-                        input.axle,
-                        input.axle_rotation,
-                        input.axle_rotation_rate,
-                        input.frame,
-                        input.motor_torque,
-                        &mut one.0[i],
-                        &mut one.1[i],
-                    );
+                    u.evaluate_input(input, &mut one.0[i], &mut one.1[i]);
                 }
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{four:?}"), format!("{one:?}"), "{model:?}");

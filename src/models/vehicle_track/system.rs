@@ -558,17 +558,7 @@ impl System {
             );
         } else {
             for (w, (unit, i)) in self.units.iter().zip(&inputs).enumerate() {
-                unit.evaluate(
-                    i.q,
-                    i.qd,
-                    i.axle,
-                    i.axle_rotation,
-                    i.axle_rotation_rate,
-                    i.frame,
-                    i.motor_torque,
-                    &mut s.unit_forces[w],
-                    &mut s.unit_reports[w],
-                );
+                unit.evaluate_input(i, &mut s.unit_forces[w], &mut s.unit_reports[w]);
             }
         }
         for w in 0..4 {
