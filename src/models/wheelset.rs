@@ -161,6 +161,12 @@ pub trait ContactModel {
     /// forces and creep coefficients. Allocation-free.
     fn wheel_patches(&self, side: Side, state: &WheelsetState)
         -> [ContactPatch; PATCHES_PER_WHEEL];
+    /// (sin δ, cos δ) of a patch's contact angle δ (a model whose δ is mostly one constant
+    /// returns its precomputed pair: the same numbers).
+    #[inline]
+    fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
+        contact.contact_angle.sin_cos()
+    }
     /// Creepages of one patch; `angle` is (sin δ, cos δ) of its contact angle.
     fn creepages(
         &self,
@@ -175,12 +181,34 @@ pub trait ContactModel {
 /// shape (wheel rolling radius r₀ along X, rail head transverse radius across) for Kalker's
 /// coefficients.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "ConstantConicityState")]
 pub struct ConstantConicityContact {
     geometry: ConstantConicityGeometry,
     /// G, Zhai's contact constant [m/N^(2/3)].
     contact_constant: f64,
     hertz: HertzGeometry,
     creep: FixedRatioCreep,
+    /// (δ₀, sin δ₀, cos δ₀) of the geometry's contact angle, which every patch has while the
+    /// angle gradient is 0 (the default): derived, so not written to the FMU state but rebuilt
+    /// when a state is read.
+    #[serde(skip_serializing)]
+    contact_angle: (f64, f64, f64),
+}
+
+/// What [`ConstantConicityContact`] writes to and reads from the FMU state (the derived
+/// contact-angle pair is rebuilt).
+#[derive(Deserialize)]
+struct ConstantConicityState {
+    geometry: ConstantConicityGeometry,
+    contact_constant: f64,
+    hertz: HertzGeometry,
+    creep: FixedRatioCreep,
+}
+
+impl From<ConstantConicityState> for ConstantConicityContact {
+    fn from(s: ConstantConicityState) -> Self {
+        ConstantConicityContact::assemble(s.geometry, s.contact_constant, s.hertz, s.creep)
+    }
 }
 
 impl ConstantConicityContact {
@@ -212,12 +240,30 @@ impl ConstantConicityContact {
         )?;
         let kalker = KalkerTable::embedded()?;
         let creep = FixedRatioCreep::new(&kalker, hertz.semi_axis_ratio(), &materials);
-        Ok(ConstantConicityContact {
+        Ok(ConstantConicityContact::assemble(
             geometry,
             contact_constant,
             hertz,
             creep,
-        })
+        ))
+    }
+
+    /// The contact from its parts, with the derived contact-angle pair.
+    fn assemble(
+        geometry: ConstantConicityGeometry,
+        contact_constant: f64,
+        hertz: HertzGeometry,
+        creep: FixedRatioCreep,
+    ) -> Self {
+        let delta = geometry.contact_angle;
+        let (sin, cos) = delta.sin_cos();
+        ConstantConicityContact {
+            geometry,
+            contact_constant,
+            hertz,
+            creep,
+            contact_angle: (delta, sin, cos),
+        }
     }
 
     /// The geometry in use.
@@ -234,6 +280,18 @@ impl ConstantConicityContact {
 impl ContactModel for ConstantConicityContact {
     fn nominal_rolling_radius(&self) -> f64 {
         self.geometry.nominal_rolling_radius
+    }
+
+    /// The precomputed (sin δ₀, cos δ₀) when the patch's angle is δ₀ to the bit (always, with
+    /// no angle gradient), else `sin_cos` of it.
+    #[inline]
+    fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
+        let (delta, sin, cos) = self.contact_angle;
+        if contact.contact_angle.to_bits() == delta.to_bits() {
+            (sin, cos)
+        } else {
+            contact.contact_angle.sin_cos()
+        }
     }
 
     /// One patch per wheel: δ_N = Z_w + side·e₀·φ_w + (r − r₀) − z_rail (the wheel centre's
@@ -377,7 +435,7 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
             }
             let r = c.rolling_radius;
             // sin δ, cos δ once per loaded patch, for the creepages and the load resolution.
-            let angle = c.contact_angle.sin_cos();
+            let angle = contact_model.contact_angle_sin_cos(c);
             let creep = if with_creep && normal > 0.0 {
                 let creepages = contact_model.creepages(c, angle, &state.kinematics);
                 shen_hedrick_elkins(
@@ -765,6 +823,14 @@ impl ContactModel for WheelRailContact {
     }
 
     #[inline]
+    fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
+        match self {
+            WheelRailContact::Profile(p) => p.contact_angle_sin_cos(contact),
+            WheelRailContact::ConstantConicity(c) => c.contact_angle_sin_cos(contact),
+        }
+    }
+
+    #[inline]
     fn creepages(
         &self,
         contact: &WheelContact,
@@ -787,6 +853,52 @@ mod tests {
     fn contact() -> ConstantConicityContact {
         ConstantConicityContact::new(ConstantConicityGeometry::default(), TreadType::Worn, 0.3)
             .unwrap()
+    }
+
+    /// Oracle: `f64::sin_cos` of the patch's own contact angle. The constant-conicity contact's
+    /// precomputed (sin δ₀, cos δ₀) gives its numbers bit for bit for every patch of a wheelset
+    /// off centre on both sides (no angle gradient); with a gradient the angle varies and the
+    /// pair is computed, and a NaN angle stays NaN. After a round trip through the FMU-state
+    /// encoding the contact is equal, derived pair included (it is rebuilt, not stored).
+    #[test]
+    fn precomputed_contact_angle_pair_is_the_sine_and_cosine_of_the_angle() {
+        let with_gradient = ConstantConicityGeometry {
+            contact_angle_gradient: 2.0,
+            ..ConstantConicityGeometry::default()
+        };
+        let graded = ConstantConicityContact::new(with_gradient, TreadType::Worn, 0.3).unwrap();
+        for model in [contact(), graded] {
+            for y in [-4e-3, -1e-4, 0.0, 2.5e-3, 9e-3] {
+                let state = WheelsetState {
+                    kinematics: WheelsetKinematics {
+                        lateral_displacement: y,
+                        ..WheelsetKinematics::default()
+                    },
+                    ..WheelsetState::default()
+                };
+                for side in [Side::Left, Side::Right] {
+                    for patch in model.wheel_patches(side, &state) {
+                        let c = &patch.geometry;
+                        let (s, k) = model.contact_angle_sin_cos(c);
+                        let (s_ref, k_ref) = c.contact_angle.sin_cos();
+                        assert_eq!(
+                            (s.to_bits(), k.to_bits()),
+                            (s_ref.to_bits(), k_ref.to_bits())
+                        );
+                    }
+                }
+            }
+            let nan = WheelContact {
+                contact_angle: f64::NAN,
+                ..model.wheel_patches(Side::Left, &WheelsetState::default())[0].geometry
+            };
+            let (s, k) = model.contact_angle_sin_cos(&nan);
+            assert!(s.is_nan() && k.is_nan());
+            let bytes = crate::fmi::state_bytes::to_payload(&model).unwrap();
+            let back: ConstantConicityContact =
+                crate::fmi::state_bytes::from_payload(&bytes).unwrap();
+            assert_eq!(back, model);
+        }
     }
 
     /// Oracle: Zhai's law inverted by hand. A centred wheelset pressed down by
