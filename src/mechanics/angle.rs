@@ -96,32 +96,15 @@ pub const ANGLE_LANES: usize = 4;
 
 /// [`sin_cos`] of four angles at once [rad]: ([sin xᵢ], [cos xᵢ]), lane i bit-identical to
 /// `sin_cos(x[i])` (the same IEEE-754 operations in the same order, lane by lane; Rust neither
-/// fuses a·b + c nor reassociates). The reduction and kernels run on all four lanes branch-free
-/// (AVX2 when the CPU has it, chosen at run time; the same code for the baseline CPU
-/// otherwise); a lane outside the fast range (|x| > [`FAST_RANGE`], NaN, ∞) is then redone
-/// with `f64::sin_cos`, as the scalar function does. The drive unit's four cage angles take
-/// one call instead of four.
-#[inline]
-pub fn sin_cos_lanes(x: [f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
-    #[cfg(target_arch = "x86_64")]
-    let (sin, cos) = if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU reported AVX2; the body is safe code.
-        unsafe { sin_cos_lanes_avx2(&x) }
-    } else {
-        sin_cos_lanes_fast(&x)
-    };
-    #[cfg(not(target_arch = "x86_64"))]
-    let (sin, cos) = sin_cos_lanes_fast(&x);
-    redo_outside_fast_range(&x, sin, cos)
-}
-
-/// [`sin_cos_lanes`] compiled in its caller, without the run-time feature test: for a caller
-/// that is itself compiled for AVX2 (the drive unit's evaluation), which then takes the lane
-/// code into its own body. Bit-identical to [`sin_cos_lanes`] on every build (tested).
+/// fuses a·b + c nor reassociates). The reduction and kernels run on all four lanes branch-free;
+/// a lane outside the fast range (|x| > [`FAST_RANGE`], NaN, ∞) is then redone with
+/// `f64::sin_cos`, as the scalar function does. Always inlined and without a run-time feature
+/// test of its own: a caller compiled for AVX2 (the drive unit's evaluation, which chose that
+/// build once) gets the lane code in AVX2, any other caller in the baseline build, with the
+/// same numbers (tested on both). The drive unit's four cage angles take one call instead of
+/// four.
 #[inline(always)]
-pub(crate) fn sin_cos_lanes_inline(
-    x: [f64; ANGLE_LANES],
-) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+pub fn sin_cos_lanes(x: [f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
     let (sin, cos) = sin_cos_lanes_fast(&x);
     redo_outside_fast_range(&x, sin, cos)
 }
@@ -140,13 +123,6 @@ fn redo_outside_fast_range(
         }
     }
     (sin, cos)
-}
-
-/// [`sin_cos_lanes_fast`] compiled with AVX2 (bit-identical: no FMA is enabled or written).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn sin_cos_lanes_avx2(x: &[f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
-    sin_cos_lanes_fast(x)
 }
 
 /// The fast-range path of [`sin_cos`] on every lane (lanes outside the range give garbage, which
@@ -235,11 +211,18 @@ mod tests {
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
     }
 
+    /// [`sin_cos_lanes`] compiled with AVX2 (no FMA is enabled or written), as in the drive
+    /// unit's AVX2 evaluation.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sin_cos_lanes_avx2(x: [f64; ANGLE_LANES]) -> ([f64; ANGLE_LANES], [f64; ANGLE_LANES]) {
+        sin_cos_lanes(x)
+    }
+
     /// Oracle: the scalar [`sin_cos`] (tested against glibc above). Every lane of
-    /// [`sin_cos_lanes`], on both compiled paths, and of [`sin_cos_lanes_inline`] is bit-identical
-    /// to it: cage-angle-like and
-    /// log-uniform angles of both signs, quadrant boundaries, and lanes outside the fast range
-    /// (1e9, ∞, NaN) mixed with fast ones.
+    /// [`sin_cos_lanes`], in the baseline build and (on a CPU with AVX2) compiled for AVX2, is
+    /// bit-identical to it: cage-angle-like and log-uniform angles of both signs, quadrant
+    /// boundaries, and lanes outside the fast range (1e9, ∞, NaN) mixed with fast ones.
     #[test]
     fn four_lanes_are_bit_identical_to_the_scalar_function() {
         let mut uniform = crate::test_rng::uniform(0x9E37_79B9_7F4A_7C15);
@@ -271,13 +254,21 @@ mod tests {
                 x[k % ANGLE_LANES] = specials[(k / 97) % specials.len()];
             }
             let (sin, cos) = sin_cos_lanes(x);
-            let (inline_sin, inline_cos) = sin_cos_lanes_inline(x);
+            #[cfg(target_arch = "x86_64")]
+            let (avx2_sin, avx2_cos) = if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU reported AVX2; the body is safe code.
+                unsafe { sin_cos_lanes_avx2(x) }
+            } else {
+                (sin, cos)
+            };
+            #[cfg(not(target_arch = "x86_64"))]
+            let (avx2_sin, avx2_cos) = (sin, cos);
             let (fast_sin, fast_cos) = sin_cos_lanes_fast(&x);
             for i in 0..ANGLE_LANES {
                 let (s, c) = sin_cos(x[i]);
                 assert!(same(sin[i], s) && same(cos[i], c), "x = {:e}", x[i]);
                 assert!(
-                    same(inline_sin[i], s) && same(inline_cos[i], c),
+                    same(avx2_sin[i], s) && same(avx2_cos[i], c),
                     "x = {:e}",
                     x[i]
                 );

@@ -9,7 +9,6 @@
 
 mod angle;
 mod real;
-pub(crate) use angle::sin_cos_lanes_inline;
 pub use angle::{sin_cos, sin_cos_lanes, ANGLE_LANES};
 pub use real::{array3, array4, F64x4, Real};
 

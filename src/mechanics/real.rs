@@ -101,10 +101,10 @@ impl Real for f64 {
     fn sin_cos(self) -> (f64, f64) {
         super::sin_cos(self)
     }
-    /// The four angles in the four lanes of one [`super::sin_cos_lanes_inline`].
+    /// The four angles in the four lanes of one [`super::sin_cos_lanes`].
     #[inline(always)]
     fn sin_cos_four(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-        super::sin_cos_lanes_inline(x)
+        super::sin_cos_lanes(x)
     }
 }
 
@@ -223,16 +223,16 @@ impl Real for F64x4 {
     }
     #[inline(always)]
     fn sin_cos(self) -> (F64x4, F64x4) {
-        let (sin, cos) = super::sin_cos_lanes_inline(self.0);
+        let (sin, cos) = super::sin_cos_lanes(self.0);
         (F64x4(sin), F64x4(cos))
     }
-    /// One [`super::sin_cos_lanes_inline`] per angle, its four lanes the four units.
+    /// One [`super::sin_cos_lanes`] per angle, its four lanes the four units.
     #[inline(always)]
     fn sin_cos_four(x: [F64x4; 4]) -> ([F64x4; 4], [F64x4; 4]) {
         let mut sin = [F64x4::default(); 4];
         let mut cos = [F64x4::default(); 4];
         for ((xk, s), c) in x.iter().zip(&mut sin).zip(&mut cos) {
-            let (sk, ck) = super::sin_cos_lanes_inline(xk.0);
+            let (sk, ck) = super::sin_cos_lanes(xk.0);
             (*s, *c) = (F64x4(sk), F64x4(ck));
         }
         (sin, cos)
