@@ -264,20 +264,6 @@ pub struct ContactLoad {
 }
 
 impl WheelContact {
-    /// Unit contact normal n (from wheel into rail) in the track frame: (0, side·sin δ, cos δ).
-    #[inline]
-    pub fn normal(&self) -> [f64; 3] {
-        let (s, c) = self.contact_angle.sin_cos();
-        [0.0, self.side.sign() * s, c]
-    }
-
-    /// Unit lateral axis y of the contact frame in the track frame: (0, cos δ, −side·sin δ).
-    #[inline]
-    pub fn lateral_axis(&self) -> [f64; 3] {
-        let (s, c) = self.contact_angle.sin_cos();
-        [0.0, c, -self.side.sign() * s]
-    }
-
     /// Resolves normal force N [N] (≥ 0, pushing the wheel out of the rail) and creep forces
     /// (contact frame) into the track frame. The flange force is not included.
     #[inline]
@@ -295,6 +281,8 @@ impl WheelContact {
         (sin_delta, cos_delta): (f64, f64),
     ) -> ContactLoad {
         let sign = self.side.sign();
+        // The unit contact normal n (from wheel into rail) and the contact frame's lateral axis
+        // y, in the track frame.
         let n = [0.0, sign * sin_delta, cos_delta];
         let y = [0.0, cos_delta, -sign * sin_delta];
         let p = normal_force.max(0.0);
