@@ -188,11 +188,11 @@ pub struct ConstantConicityContact {
     contact_constant: f64,
     hertz: HertzGeometry,
     creep: FixedRatioCreep,
-    /// (δ₀, sin δ₀, cos δ₀) of the geometry's contact angle, which every patch has while the
+    /// (sin δ₀, cos δ₀) of the geometry's contact angle δ₀, which every patch has while the
     /// angle gradient is 0 (the default): derived, so not written to the FMU state but rebuilt
     /// when a state is read.
     #[serde(skip_serializing)]
-    contact_angle: (f64, f64, f64),
+    contact_angle_sin_cos: (f64, f64),
 }
 
 /// What [`ConstantConicityContact`] writes to and reads from the FMU state (the derived
@@ -255,14 +255,13 @@ impl ConstantConicityContact {
         hertz: HertzGeometry,
         creep: FixedRatioCreep,
     ) -> Self {
-        let delta = geometry.contact_angle;
-        let (sin, cos) = delta.sin_cos();
+        let contact_angle_sin_cos = geometry.contact_angle.sin_cos();
         ConstantConicityContact {
             geometry,
             contact_constant,
             hertz,
             creep,
-            contact_angle: (delta, sin, cos),
+            contact_angle_sin_cos,
         }
     }
 
@@ -286,9 +285,8 @@ impl ContactModel for ConstantConicityContact {
     /// no angle gradient), else `sin_cos` of it.
     #[inline]
     fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
-        let (delta, sin, cos) = self.contact_angle;
-        if contact.contact_angle.to_bits() == delta.to_bits() {
-            (sin, cos)
+        if contact.contact_angle.to_bits() == self.geometry.contact_angle.to_bits() {
+            self.contact_angle_sin_cos
         } else {
             contact.contact_angle.sin_cos()
         }
@@ -850,9 +848,13 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
+    /// The constant-conicity contact of `geometry` (worn tread, 0.3 m rail head radius).
+    fn contact_on(geometry: ConstantConicityGeometry) -> ConstantConicityContact {
+        ConstantConicityContact::new(geometry, TreadType::Worn, 0.3).unwrap()
+    }
+
     fn contact() -> ConstantConicityContact {
-        ConstantConicityContact::new(ConstantConicityGeometry::default(), TreadType::Worn, 0.3)
-            .unwrap()
+        contact_on(ConstantConicityGeometry::default())
     }
 
     /// Oracle: `f64::sin_cos` of the patch's own contact angle. The constant-conicity contact's
@@ -866,7 +868,7 @@ mod tests {
             contact_angle_gradient: 2.0,
             ..ConstantConicityGeometry::default()
         };
-        let graded = ConstantConicityContact::new(with_gradient, TreadType::Worn, 0.3).unwrap();
+        let graded = contact_on(with_gradient);
         for model in [contact(), graded] {
             for y in [-4e-3, -1e-4, 0.0, 2.5e-3, 9e-3] {
                 let state = WheelsetState {
@@ -950,7 +952,7 @@ mod tests {
             contact_angle: 0.0,
             ..ConstantConicityGeometry::default()
         };
-        let c = ConstantConicityContact::new(geometry, TreadType::Worn, 0.3).unwrap();
+        let c = contact_on(geometry);
         let p: f64 = 70e3;
         let v = 50.0;
         let r0 = 0.43;
@@ -1168,7 +1170,7 @@ mod tests {
             equivalent_conicity: lambda,
             ..ConstantConicityGeometry::default()
         };
-        let cone = ConstantConicityContact::new(geometry, TreadType::Worn, 0.3).unwrap();
+        let cone = contact_on(geometry);
         let samples = free_wheelset_run(&cone, speed, 140e3, 2e-3, 70.0);
         let (cone_wavelength, _) = wavelength_and_amplitude(&samples, speed);
         println!(
