@@ -458,12 +458,9 @@ fn fast_wrap_is_bit_identical_to_the_remainder() {
         })
     };
     let mut distances = vec![0.0, h, period - 1e-9, period, period + 1e-9, 7.0 * period];
-    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut uniform = crate::test_rng::uniform(0x9E37_79B9_7F4A_7C15);
     for _ in 0..2000 {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        distances.push((state >> 11) as f64 / (1u64 << 53) as f64 * 10.0 * period);
+        distances.push(uniform() * 10.0 * period);
     }
     for k in 0..100 {
         distances.push(k as f64 * 1234.5 * h);
