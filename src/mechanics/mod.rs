@@ -47,6 +47,17 @@ pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     ]
 }
 
+/// Component `axis` (X, Y or Z) of a × b: the same expression as that component of [`cross`],
+/// so a one-axis element gives bit for bit what the three-axis form gives.
+#[inline(always)]
+pub(crate) fn cross_component<T: Real>(a: [T; 3], b: [T; 3], axis: usize) -> T {
+    match axis {
+        X => a[1] * b[2] - a[2] * b[1],
+        Y => a[2] * b[0] - a[0] * b[2],
+        _ => a[0] * b[1] - a[1] * b[0],
+    }
+}
+
 /// Position and velocity of a rigid body for small rotations (`T = F64x4`: of four bodies, one
 /// per lane; see [`Real`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -83,6 +94,16 @@ impl<T: Real> BodyMotion<T> {
 }
 
 impl<T: Real> BodyMotion<T> {
+    /// Component `axis` (X, Y or Z) of [`Self::point`]: (displacement, velocity) of the
+    /// body-fixed point at offset `r` [m] along that axis, bit for bit.
+    #[inline(always)]
+    pub(crate) fn point_along(&self, r: [T; 3], axis: usize) -> (T, T) {
+        (
+            self.translation[axis] + cross_component(self.rotation, r, axis),
+            self.velocity[axis] + cross_component(self.rotation_rate, r, axis),
+        )
+    }
+
     /// [`Self::point`] for an offset (x, 0, 0) on the body's X axis [m], without the products
     /// by the zero entries: the same numbers as `point([x, 0.0, 0.0])` (a·0 is ±0 and adding ±0
     /// changes no nonzero value), except possibly the sign of a zero result.
@@ -157,6 +178,28 @@ impl<T: Real> Wrench<T> {
         self.moment[2] -= f[0] * y;
     }
 
+    /// [`Self::add_at`] for a force `f` [N] along `axis` (X, Y or Z) only, at offset `r` [m]:
+    /// the terms of r × F with a zero force component are left out (they add ±0 for a finite
+    /// state), so the other entries are the same numbers but for the sign of a zero.
+    #[inline(always)]
+    pub(crate) fn add_along(&mut self, r: [T; 3], axis: usize, f: T) {
+        self.force[axis] += f;
+        match axis {
+            X => {
+                self.moment[1] += r[2] * f;
+                self.moment[2] -= r[1] * f;
+            }
+            Y => {
+                self.moment[0] -= r[2] * f;
+                self.moment[2] += r[0] * f;
+            }
+            _ => {
+                self.moment[0] += r[1] * f;
+                self.moment[1] -= r[0] * f;
+            }
+        }
+    }
+
     /// Adds a pure moment [N·m].
     #[inline]
     pub fn add_moment(&mut self, m: [T; 3]) {
@@ -193,6 +236,14 @@ impl SpringDamper {
     #[inline]
     pub fn force_on_b<T: Real>(&self, ua: [T; 3], va: [T; 3], ub: [T; 3], vb: [T; 3]) -> [T; 3] {
         array3(|i| (ua[i] - ub[i]) * self.stiffness[i] + (va[i] - vb[i]) * self.damping[i])
+    }
+
+    /// Component `axis` (X, Y or Z) of [`Self::force_on_b`], from that component of the two
+    /// points' displacements and velocities: the whole force of an element that acts along
+    /// `axis` only (its other components are 0·Δu + 0·Δv, zero for a finite state).
+    #[inline(always)]
+    pub(crate) fn force_along<T: Real>(&self, axis: usize, ua: T, va: T, ub: T, vb: T) -> T {
+        (ua - ub) * self.stiffness[axis] + (va - vb) * self.damping[axis]
     }
 
     /// Elastic energy stored for a relative displacement `du` [J].
@@ -274,6 +325,50 @@ mod tests {
             general.add_at([0.0, d, 0.0], f);
             axis.add_at_y(d, f);
             assert_eq!(axis, general);
+        }
+    }
+
+    /// Oracle: the general [`BodyMotion::point`], [`Wrench::add_at`] and
+    /// [`SpringDamper::force_on_b`]. Their one-axis forms give the general maps' component
+    /// along X, Y and Z bit for bit (and leave the other wrench entries as a force along that
+    /// axis alone leaves them), for an offset with three nonzero entries.
+    #[test]
+    fn one_axis_forms_match_the_general_maps() {
+        let a = BodyMotion {
+            translation: [0.12, -0.034, 0.56],
+            rotation: [1.3e-3, -2.7e-3, 4.1e-4],
+            velocity: [83.3, -0.02, 0.013],
+            rotation_rate: [0.31, -97.0, -0.044],
+        };
+        let b = BodyMotion {
+            translation: [-0.3, 0.02, 0.11],
+            rotation: [-4e-4, 6e-4, 2.2e-3],
+            velocity: [83.1, 0.05, -0.007],
+            rotation_rate: [-0.2, -96.5, 0.03],
+        };
+        let (ra, rb) = ([0.7, -1.1, 0.45], [-0.25, 0.9, -0.6]);
+        let element = SpringDamper {
+            stiffness: [1.1e6, 2.3e5, 4.4e6],
+            damping: [2.0e4, 3.5e3, 7.0e4],
+        };
+        let (pa, pb) = (a.point(ra), b.point(rb));
+        let full = element.force_on_b(pa.0, pa.1, pb.0, pb.1);
+        for axis in [X, Y, Z] {
+            let (ua, va) = a.point_along(ra, axis);
+            let (ub, vb) = b.point_along(rb, axis);
+            assert_eq!((ua, va), (pa.0[axis], pa.1[axis]));
+            assert_eq!((ub, vb), (pb.0[axis], pb.1[axis]));
+            assert_eq!(element.force_along(axis, ua, va, ub, vb), full[axis]);
+            let start = Wrench {
+                force: [1.0, 2.0, 3.0],
+                moment: [4.0, 5.0, 6.0],
+            };
+            let mut f = [0.0; 3];
+            f[axis] = -2.5e4;
+            let (mut general, mut along) = (start, start);
+            general.add_at(ra, f);
+            along.add_along(ra, axis, f[axis]);
+            assert_eq!(along, general, "axis {axis}");
         }
     }
 

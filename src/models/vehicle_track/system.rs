@@ -80,68 +80,6 @@ fn neg(a: [f64; 3]) -> [f64; 3] {
     [-a[0], -a[1], -a[2]]
 }
 
-/// Component `axis` of a ∧ b: the same expression as that component of the full cross
-/// product, so a one-axis element gives bit for bit what the three-axis form gives.
-#[inline(always)]
-fn cross_component(a: [f64; 3], b: [f64; 3], axis: usize) -> f64 {
-    match axis {
-        X => a[1] * b[2] - a[2] * b[1],
-        Y => a[2] * b[0] - a[0] * b[2],
-        _ => a[0] * b[1] - a[1] * b[0],
-    }
-}
-
-/// Displacement component `axis` of the body point at offset `r` (as [`BodyMotion::point`]).
-#[inline(always)]
-fn point_displacement(body: &BodyMotion, r: [f64; 3], axis: usize) -> f64 {
-    body.translation[axis] + cross_component(body.rotation, r, axis)
-}
-
-/// Velocity component `axis` of the body point at offset `r` (as [`BodyMotion::point`]).
-#[inline(always)]
-fn point_velocity(body: &BodyMotion, r: [f64; 3], axis: usize) -> f64 {
-    body.velocity[axis] + cross_component(body.rotation_rate, r, axis)
-}
-
-/// Force on body b (at offset `rb`) along `axis` of a spring–damper whose stiffness and
-/// damping act along `axis` only, joined to body a at `ra`: k·Δu + c·Δv of
-/// [`SpringDamper::force_on_b`] for that axis. Its other two components are k·Δu + c·Δv with
-/// k = c = 0, i.e. zero for a finite state, and are left out.
-#[inline(always)]
-fn one_axis_force(
-    element: &SpringDamper,
-    axis: usize,
-    a: &BodyMotion,
-    ra: [f64; 3],
-    b: &BodyMotion,
-    rb: [f64; 3],
-) -> f64 {
-    let du = point_displacement(a, ra, axis) - point_displacement(b, rb, axis);
-    let dv = point_velocity(a, ra, axis) - point_velocity(b, rb, axis);
-    element.stiffness[axis] * du + element.damping[axis] * dv
-}
-
-/// [`Wrench::add_at`] for a force `f` along `axis` only: the terms of r ∧ F with a zero force
-/// component are left out (they add ±0 for a finite state).
-#[inline(always)]
-fn add_one_axis(w: &mut Wrench, r: [f64; 3], axis: usize, f: f64) {
-    w.force[axis] += f;
-    match axis {
-        X => {
-            w.moment[1] += r[2] * f;
-            w.moment[2] -= r[1] * f;
-        }
-        Y => {
-            w.moment[0] -= r[2] * f;
-            w.moment[2] += r[0] * f;
-        }
-        _ => {
-            w.moment[0] += r[1] * f;
-            w.moment[1] -= r[0] * f;
-        }
-    }
-}
-
 /// The first [`STATE`] entries of `s` as an array, if `s` has exactly that many.
 #[inline]
 fn car_coordinates(s: &[f64]) -> Option<&[f64; STATE]> {
@@ -437,16 +375,18 @@ impl System {
             }
             // Lateral damper (along Y) and traction rod (along X) on the bogie centre line:
             // one-axis elements, so only that axis of the relative motion is formed (see
-            // `one_axis_force`).
+            // `SpringDamper::force_along`).
             for (element, height, axis) in [
                 (&self.lateral_damper, p.lateral_damper.height, Y),
                 (&self.traction_rod, p.traction_rod.height, X),
             ] {
                 let point = [cg_b[0], 0.0, -height];
                 let (rc, rb) = (sub(point, lay.carbody), sub(point, cg_b));
-                let force = one_axis_force(element, axis, &carbody, rc, frame, rb);
-                add_one_axis(wb, rb, axis, force);
-                add_one_axis(&mut carbody_wrench, rc, axis, -force);
+                let (uc, vc) = carbody.point_along(rc, axis);
+                let (ub, vb) = frame.point_along(rb, axis);
+                let force = element.force_along(axis, uc, vc, ub, vb);
+                wb.add_along(rb, axis, force);
+                carbody_wrench.add_along(rc, axis, -force);
             }
             // Yaw dampers (Maxwell elements along X), one per side.
             for (k, side) in [-1.0, 1.0].into_iter().enumerate() {
@@ -461,15 +401,15 @@ impl System {
                 let force = match yaw_decay {
                     None => committed,
                     Some(decay) => {
-                        let rate = point_velocity(&carbody, rc, X) - point_velocity(frame, rb, X);
+                        let rate = carbody.point_along(rc, X).1 - frame.point_along(rb, X).1;
                         self.yaw_damper.advance_with_decay(committed, rate, decay)
                     }
                 };
                 if let Some(t) = s.yaw_damper_trial.get_mut(i) {
                     *t = force;
                 }
-                add_one_axis(wb, rb, X, force);
-                add_one_axis(&mut carbody_wrench, rc, X, -force);
+                wb.add_along(rb, X, force);
+                carbody_wrench.add_along(rc, X, -force);
             }
             // Anti-roll bar: a pure roll moment.
             let m = anti_roll_moment(
