@@ -1013,12 +1013,7 @@ mod tests {
                 );
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{fast:?}"), format!("{base:?}"));
-                loaded += base
-                    .1
-                    .bearings
-                    .iter()
-                    .filter(|b| b.loaded_elements > 0)
-                    .count();
+                loaded += loaded_bearings([&base.1]);
             }
             // Control: the states load bearings (five bearings × 2000 states in all).
             assert!(
@@ -1072,12 +1067,7 @@ mod tests {
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{four:?}"), format!("{one:?}"), "{model:?}");
                 assert_eq!(format!("{portable:?}"), format!("{one:?}"), "{model:?}");
-                loaded += one
-                    .1
-                    .iter()
-                    .flat_map(|r| r.bearings.iter())
-                    .filter(|b| b.loaded_elements > 0)
-                    .count();
+                loaded += loaded_bearings(&one.1);
             }
             // Control: the states load bearings (20 bearings × 1000 states in all).
             assert!(
@@ -1181,6 +1171,16 @@ mod tests {
 
     /// A state with the teeth in contact under drive: pinion ahead of the gear by 60 µm along
     /// the line of action (beyond the 0.1 mm half backlash), small displacements elsewhere.
+    /// Bearings with at least one loaded element in `reports` (the control of the bit-identity
+    /// tests: their states must load bearings).
+    fn loaded_bearings<'a>(reports: impl IntoIterator<Item = &'a DriveUnitReport>) -> usize {
+        reports
+            .into_iter()
+            .flat_map(|r| r.bearings.iter())
+            .filter(|b| b.loaded_elements > 0)
+            .count()
+    }
+
     /// A random loaded state around [`driven_state`] for the bit-identity tests: coordinates
     /// ±40 µm (angles ±40 µrad) and rates ±0.05 off it, the axle displaced by up to ±10 µm,
     /// its rotation anywhere in 100 rad, the frame displaced and tilted, a torque up to 2 kN·m.
