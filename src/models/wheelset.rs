@@ -903,6 +903,82 @@ mod tests {
         }
     }
 
+    /// Oracle: the eager interpolation, [`ProfileContact::points`] (`PointData::lerp` of the
+    /// whole row), with the patch formulas of the type's doc applied to it. `wheel_patches`
+    /// interpolates lazily (the gap first, the rest of the row only for a loaded point) and
+    /// must give the same patches bit for bit: both wheels, both points, lateral positions
+    /// across the whole table and beyond it, with roll, vertical and rail offsets that load the
+    /// main points and, where the table has one that closes, the second ones.
+    #[test]
+    fn lazy_patch_interpolation_matches_the_interpolated_row() {
+        let lma = ProfileContact::lma_on_60e1().unwrap();
+        let (_, s1002) = s1002_on_60e1_near_the_jump();
+        let mut uniform = crate::test_rng::uniform(0x1A2B_3C4D_5E6F_7081);
+        let mut loaded = [0usize; PATCHES_PER_WHEEL];
+        // LMA on 60E1 over its whole table and beyond (no second point closes there), and the
+        // S1002 table around its contact jump, where the second point closes.
+        for (contact, reach) in [(&*lma, 0.03), (&s1002, 0.8e-3)] {
+            for _ in 0..4000 {
+                let state = WheelsetState {
+                    kinematics: WheelsetKinematics {
+                        lateral_displacement: reach * (2.0 * uniform() - 1.0),
+                        rail_lateral_displacement: [1e-3 * uniform(), -1e-3 * uniform()],
+                        ..WheelsetKinematics::default()
+                    },
+                    vertical_displacement: 2e-4 * uniform() - 5e-5,
+                    roll: 4e-3 * (2.0 * uniform() - 1.0),
+                    rail_vertical: [2e-5 * uniform(), -2e-5 * uniform()],
+                };
+                for side in [Side::Left, Side::Right] {
+                    let rail = side_index(side);
+                    let y = state.kinematics.lateral_displacement
+                        - state.kinematics.rail_lateral_displacement[rail];
+                    let patches = contact.wheel_patches(side, &state);
+                    for (k, (patch, p)) in patches.iter().zip(contact.points(side, y)).enumerate() {
+                        let compression = state.vertical_displacement
+                            + p.lateral_offset * state.roll
+                            - p.contact_height
+                            - state.rail_vertical[rail];
+                        let approach = compression * p.cos_angle;
+                        let (normal_force, creep) = if approach > 0.0 && p.hertz[2] > 0.0 {
+                            let cube_root = (approach / p.hertz[2]).sqrt();
+                            let ab = (p.hertz[0] * cube_root) * (p.hertz[1] * cube_root);
+                            let ab_root = ab.sqrt();
+                            (
+                                cube_root * cube_root * cube_root,
+                                CreepCoefficients {
+                                    longitudinal: ab * p.kalker[0],
+                                    lateral: ab * p.kalker[1],
+                                    lateral_spin: ab * ab_root * p.kalker[2],
+                                    spin: ab * ab * p.kalker[3],
+                                },
+                            )
+                        } else {
+                            (0.0, CreepCoefficients::default())
+                        };
+                        let want = ContactPatch {
+                            geometry: WheelContact {
+                                side,
+                                rolling_radius: p.rolling_radius,
+                                contact_angle: p.contact_angle,
+                                lateral_offset: p.lateral_offset,
+                                flange_force: 0.0,
+                            },
+                            compression,
+                            normal_force,
+                            creep,
+                        };
+                        assert_eq!(format!("{patch:?}"), format!("{want:?}"), "y = {y}");
+                        loaded[k] += usize::from(normal_force > 0.0);
+                    }
+                }
+            }
+        }
+        // Control: main points are loaded often, second (flange) points at least sometimes.
+        println!("loaded main, second: {loaded:?}");
+        assert!(loaded[0] > 2000 && loaded[1] > 0, "{loaded:?}");
+    }
+
     /// Oracle: Zhai's law inverted by hand. A centred wheelset pressed down by
     /// δ = G·P^(2/3) with P = 70 kN carries P on each wheel; the vertical reaction is P·cos δ₀
     /// (the normal leans by the contact angle δ₀ = atan(1/40)), the lateral components cancel,
@@ -1180,14 +1256,9 @@ mod tests {
         assert!((profile_wavelength / cone_wavelength - 1.0).abs() < 0.05);
     }
 
-    /// Oracle: Hertz's law of the second point from the raw table (its own curvatures and
-    /// contact angle) with the gap g₂ subtracted. S1002 on 60E1 (r₀ 0.46 m, flange-back 1360 mm)
-    /// has a contact jump near y = 0.3 mm where a second tread point is almost touching; pressed
-    /// down by Δz > g₂ both patches carry load: P₁ = (Δz·cos δ₁/c_δ₁)^(3/2) and P₂ =
-    /// ((Δz − g₂)·cos δ₂/c_δ₂)^(3/2). Evaluated at a table row (interpolation weight 0 or 1):
-    /// tolerance 1e-6 relative for round-off in the row position.
-    #[test]
-    fn second_point_closes_into_a_second_patch() {
+    /// The rigid-contact table of S1002 on 60E1 (r₀ 0.46 m, flange-back 1360 mm) for |y| ≤
+    /// 0.6 mm every 0.02 mm, where a second tread point almost touches, and its contact.
+    fn s1002_on_60e1_near_the_jump() -> (ProfileContactTable, ProfileContact) {
         use crate::wheel_rail::profile::S1002_WHEEL_TEXT;
         let wheel = parse_profile("s1002", S1002_WHEEL_TEXT).unwrap();
         let rail = parse_profile("60e1", RAIL_60E1_TEXT).unwrap();
@@ -1199,6 +1270,18 @@ mod tests {
         let solver = ContactGeometrySolver::new(&wheel, &rail, dims).unwrap();
         let table = ProfileContactTable::build(&solver, 0.6e-3, 0.02e-3).unwrap();
         let contact = ProfileContact::from_table(&table).unwrap();
+        (table, contact)
+    }
+
+    /// Oracle: Hertz's law of the second point from the raw table (its own curvatures and
+    /// contact angle) with the gap g₂ subtracted. S1002 on 60E1 (r₀ 0.46 m, flange-back 1360 mm)
+    /// has a contact jump near y = 0.3 mm where a second tread point is almost touching; pressed
+    /// down by Δz > g₂ both patches carry load: P₁ = (Δz·cos δ₁/c_δ₁)^(3/2) and P₂ =
+    /// ((Δz − g₂)·cos δ₂/c_δ₂)^(3/2). Evaluated at a table row (interpolation weight 0 or 1):
+    /// tolerance 1e-6 relative for round-off in the row position.
+    #[test]
+    fn second_point_closes_into_a_second_patch() {
+        let (table, contact) = s1002_on_60e1_near_the_jump();
         let row = table
             .rows()
             .iter()
