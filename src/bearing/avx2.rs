@@ -22,7 +22,7 @@ use std::arch::x86_64::*;
 /// to a permute-and-blend sequence here).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn load(x: &[f64; LANES]) -> __m256d {
+pub(super) fn load(x: &[f64; LANES]) -> __m256d {
     // SAFETY: `x` is a reference to four contiguous, initialized f64 (32 bytes), exactly what
     // the unaligned load reads.
     unsafe { _mm256_loadu_pd(x.as_ptr()) }
@@ -37,7 +37,7 @@ fn select(mask: __m256d, yes: __m256d, no: __m256d) -> __m256d {
 
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn splat(x: f64) -> __m256d {
+pub(super) fn splat(x: f64) -> __m256d {
     _mm256_set1_pd(x)
 }
 
@@ -119,7 +119,7 @@ pub(super) fn ninth_root(x: __m256d) -> __m256d {
 /// Lane sums in the portable order, (x0 + x1) + (x2 + x3).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn sum(v: __m256d) -> f64 {
+pub(super) fn sum(v: __m256d) -> f64 {
     let [x0, x1, x2, x3] = lanes_of(v);
     (x0 + x1) + (x2 + x3)
 }
@@ -127,7 +127,7 @@ fn sum(v: __m256d) -> f64 {
 /// Largest lane, in the portable order.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn largest(v: __m256d) -> f64 {
+pub(super) fn largest(v: __m256d) -> f64 {
     let [x0, x1, x2, x3] = lanes_of(v);
     x0.max(x1).max(x2.max(x3))
 }

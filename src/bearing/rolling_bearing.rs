@@ -2,6 +2,8 @@
 
 #[cfg(target_arch = "x86_64")]
 use super::avx2;
+#[cfg(target_arch = "x86_64")]
+use super::avx512;
 use super::geometry::{BearingGeometry, BearingKind};
 use super::stiffness::{
     ball_contact_stiffness, ball_power_law, effective_modulus, ninth_root_lane,
@@ -762,8 +764,10 @@ fn lane_max(x: &[f64; LANES]) -> f64 {
 
 /// Which version of the element loops runs. They give bit-identical results: the AVX2 one
 /// (the `avx2` module) performs, lane by lane, the same IEEE operations in the same order as the
-/// portable one (no FMA contraction: Rust never fuses a·b + c by itself and neither version
-/// uses `mul_add`), and both reduce the lanes in the same order.
+/// portable one (no FMA contraction: Rust never fuses a·b + c by itself and no version uses
+/// `mul_add` on rounded quantities), and all reduce the lanes in the same order. The AVX-512 one
+/// does the same but obtains the exact steps of the ninth root (exponent, mantissa, quotient
+/// by 9, powers of two) with other instructions that give the same numbers (`avx512` module).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Kernel {
     /// Compiled for the baseline target.
@@ -771,11 +775,16 @@ enum Kernel {
     /// Compiled with AVX2 and FMA enabled (x86-64 CPUs that report both).
     #[cfg(target_arch = "x86_64")]
     Avx2,
+    /// The single-row loop with AVX-512 instructions on 256-bit registers (the `avx512`
+    /// module; x86-64 CPUs that report AVX-512F/VL/DQ besides AVX2, FMA and POPCNT), the FPCB
+    /// loop as [`Kernel::Avx2`].
+    #[cfg(target_arch = "x86_64")]
+    Avx512,
 }
 
 /// The element-loop version a caller evaluating several bearings chose once
-/// ([`RollingBearing::evaluate_on`]). Only [`LoopKernel::detect`] makes the AVX2 one, so holding
-/// it proves that the CPU reported AVX2 and FMA.
+/// ([`RollingBearing::evaluate_on`]). Only [`LoopKernel::detect`] makes the AVX2 and AVX-512
+/// ones, so holding one proves that the CPU reported AVX2 and FMA (and AVX-512F/VL/DQ).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct LoopKernel(Kernel);
 
@@ -793,7 +802,7 @@ impl LoopKernel {
         LoopKernel(Kernel::Portable)
     }
 
-    /// True for the AVX2-and-FMA version: the CPU reported both.
+    /// True for the AVX2-and-FMA and the AVX-512 versions: the CPU reported AVX2 and FMA.
     #[inline]
     pub(crate) fn is_avx2(self) -> bool {
         self.0 != Kernel::Portable
@@ -806,13 +815,32 @@ impl Kernel {
     fn detect() -> Kernel {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                if has!("avx512f") && has!("avx512vl") && has!("avx512dq") && has!("popcnt") {
+                    return Kernel::Avx512;
+                }
                 return Kernel::Avx2;
             }
         }
         Kernel::Portable
+    }
+
+    /// Every version this CPU runs, the portable one first (for tests comparing them).
+    #[cfg(test)]
+    fn available() -> Vec<Kernel> {
+        let mut kernels = vec![Kernel::Portable];
+        #[cfg(target_arch = "x86_64")]
+        {
+            let best = Kernel::detect();
+            if best != Kernel::Portable {
+                kernels.push(Kernel::Avx2);
+            }
+            if best == Kernel::Avx512 {
+                kernels.push(Kernel::Avx512);
+            }
+        }
+        kernels
     }
 
     #[inline]
@@ -823,6 +851,10 @@ impl Kernel {
             // and FMA; the function body is safe code.
             #[cfg(target_arch = "x86_64")]
             Kernel::Avx2 => unsafe { single_row_lanes_avx2(lanes, input) },
+            // SAFETY: `Kernel::Avx512` is only chosen by `detect` after the CPU reported
+            // AVX-512F/VL/DQ, AVX2, FMA and POPCNT; the function body is safe code.
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx512 => unsafe { single_row_lanes_avx512(lanes, input) },
         }
     }
 
@@ -830,9 +862,9 @@ impl Kernel {
     fn four_point(self, lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
         match self {
             Kernel::Portable => four_point_lanes(lanes, input),
-            // SAFETY: as in `single_row`.
+            // SAFETY: as in `single_row` (a CPU given `Kernel::Avx512` reported AVX2 and FMA).
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 => unsafe { four_point_lanes_avx2(lanes, input) },
+            Kernel::Avx2 | Kernel::Avx512 => unsafe { four_point_lanes_avx2(lanes, input) },
         }
     }
 }
@@ -843,6 +875,14 @@ impl Kernel {
 #[inline]
 unsafe fn single_row_lanes_avx2(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     avx2::single_row(lanes, input)
+}
+
+/// [`single_row_lanes`] with AVX-512 intrinsics on 256-bit registers (see the `avx512` module).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma,popcnt")]
+#[inline]
+unsafe fn single_row_lanes_avx512(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
+    avx512::single_row(lanes, input)
 }
 
 /// [`four_point_lanes`] with AVX2 intrinsics (see the `avx2` module).
@@ -1115,14 +1155,16 @@ mod unit_tests {
     }
 
     /// Oracle: the portable element loops, a second implementation (scalar Rust) of what the
-    /// AVX2 intrinsics compute. The two must agree bit for bit (the same IEEE operations in
-    /// the same order, see [`Kernel`]), so the tolerance is zero: every bearing of the default
-    /// set, 20 000 deflections (radial up to 3× the clearance, axial ±20 µm, and 1 in 10 with
-    /// overlaps of 1e-310 … 1e-290 m that take the floor of the lane-wise root) and cage
-    /// angles up to 1e4 rad. Skipped (with a message) on CPUs without AVX2 and FMA.
+    /// AVX2 and AVX-512 intrinsics compute. They must agree bit for bit (the same IEEE
+    /// operations in the same order, see [`Kernel`]), so the tolerance is zero: every bearing
+    /// of the default set, 20 000 deflections (radial up to 3× the clearance, axial ±20 µm, and
+    /// 1 in 10 with overlaps of 1e-310 … 1e-290 m that take the floor of the lane-wise root) and
+    /// cage angles up to 1e4 rad, on every loop version this CPU runs. Skipped (with a message)
+    /// on CPUs without AVX2 and FMA; the AVX-512 loop is compared where the CPU has it.
     #[test]
-    fn avx2_and_portable_loops_are_bit_identical() {
-        if Kernel::detect() == Kernel::Portable {
+    fn simd_and_portable_loops_are_bit_identical() {
+        let kernels = Kernel::available();
+        if kernels.len() == 1 {
             println!("no AVX2/FMA on this CPU: only the portable loops exist");
             return;
         }
@@ -1150,7 +1192,6 @@ mod unit_tests {
                 let rotation = CageRotation::new(1e4 * uniform());
                 let portable =
                     bearing.evaluate_with_kernel(&deflection, &rotation, Kernel::Portable);
-                let simd = bearing.evaluate_with_kernel(&deflection, &rotation, Kernel::detect());
                 let bits = |l: &BearingLoad| {
                     let mut v: Vec<u64> = l
                         .force
@@ -1162,16 +1203,22 @@ mod unit_tests {
                     v.push(l.loaded_elements as u64);
                     v
                 };
-                assert_eq!(
-                    bits(&portable),
-                    bits(&simd),
-                    "{:?} {deflection:?}",
-                    geometry.kind
-                );
-                compared += 1;
+                for &kernel in &kernels[1..] {
+                    let simd = bearing.evaluate_with_kernel(&deflection, &rotation, kernel);
+                    assert_eq!(
+                        bits(&portable),
+                        bits(&simd),
+                        "{kernel:?} {:?} {deflection:?}",
+                        geometry.kind
+                    );
+                    compared += 1;
+                }
             }
         }
-        println!("{compared} evaluations bit-identical between the AVX2 and portable loops");
+        println!(
+            "{compared} evaluations bit-identical between {:?} and the portable loops",
+            &kernels[1..]
+        );
     }
 
     /// Oracle: the scalar loop with `roller_power_law` (exp/ln fallback), which a deflection
