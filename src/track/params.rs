@@ -445,7 +445,7 @@ impl TrackParams {
         }
         let n = self.window.support_count;
         let per_slab = self.slab.fasteners_per_slab;
-        if n < 2 || !n.is_power_of_two() || n % per_slab != 0 || n / per_slab < 2 {
+        if n < 2 || !n.is_power_of_two() || !n.is_multiple_of(per_slab) || n / per_slab < 2 {
             return Err(TrackError::InvalidParameter {
                 name: "window.support_count",
                 value: n as f64,

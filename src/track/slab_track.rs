@@ -2261,7 +2261,7 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<(&mut [f64
                 rotate(&mut cur_s, &mut cur_c);
             }
             if !sine_rest.is_empty() {
-                if full > 0 && full % 16 == 0 {
+                if full > 0 && full.is_multiple_of(16) {
                     reseed(full, &mut cur_s, &mut cur_c);
                 }
                 copy_lanes(sine_rest, &cur_s);
@@ -2279,7 +2279,7 @@ fn fill_modes(alpha: f64, norm: f64, sine: &mut [f64], cosine: Option<(&mut [f64
                 rotate(&mut cur_s, &mut cur_c);
             }
             if !sine_rest.is_empty() {
-                if full > 0 && full % 16 == 0 {
+                if full > 0 && full.is_multiple_of(16) {
                     reseed(full, &mut cur_s, &mut cur_c);
                 }
                 copy_lanes(sine_rest, &cur_s);
