@@ -92,6 +92,15 @@ pub(super) fn ninth_root(x: __m256d) -> __m256d {
         _mm256_set1_epi64x(TWO_BITS as i64),
     ));
     let t = _mm256_sub_pd(twice_mantissa, splat(3.0));
+    let y0 = _mm256_mul_pd(_mm256_mul_pd(scale, _mm256_mul_pd(a, two_b)), guess(t));
+    newton_step(x, y0)
+}
+
+/// The Chebyshev guess P of m^(1/9) at t = 2m − 3 ([`NINTH_ROOT_GUESS`], Estrin's scheme as
+/// [`super::stiffness::ninth_root_lane`]).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn guess(t: __m256d) -> __m256d {
     let [c0, c1, c2, c3, c4, c5, c6, c7, c8, c9] = NINTH_ROOT_GUESS;
     let t2 = _mm256_mul_pd(t, t);
     let t4 = _mm256_mul_pd(t2, t2);
@@ -100,11 +109,16 @@ pub(super) fn ninth_root(x: __m256d) -> __m256d {
         |c_even: f64, c_odd: f64| _mm256_add_pd(splat(c_even), _mm256_mul_pd(splat(c_odd), t));
     let low = _mm256_add_pd(pair(c0, c1), _mm256_mul_pd(t2, pair(c2, c3)));
     let high = _mm256_add_pd(pair(c4, c5), _mm256_mul_pd(t2, pair(c6, c7)));
-    let guess = _mm256_add_pd(
+    _mm256_add_pd(
         _mm256_add_pd(low, _mm256_mul_pd(t4, high)),
         _mm256_mul_pd(t8, pair(c8, c9)),
-    );
-    let y0 = _mm256_mul_pd(_mm256_mul_pd(scale, _mm256_mul_pd(a, two_b)), guess);
+    )
+}
+
+/// One Newton step on y⁹ = x from y₀: (8y₀ + x/y₀⁸)/9.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn newton_step(x: __m256d, y0: __m256d) -> __m256d {
     let y2 = _mm256_mul_pd(y0, y0);
     let y4 = _mm256_mul_pd(y2, y2);
     _mm256_mul_pd(
@@ -116,10 +130,23 @@ pub(super) fn ninth_root(x: __m256d) -> __m256d {
     )
 }
 
+/// The overlaps of a chunk, δ = (U·cos φ + W·sin φ) + c.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn overlaps(input: &LaneInput, cos: __m256d, sin: __m256d) -> __m256d {
+    _mm256_add_pd(
+        _mm256_add_pd(
+            _mm256_mul_pd(splat(input.along), cos),
+            _mm256_mul_pd(splat(input.across), sin),
+        ),
+        splat(input.offset),
+    )
+}
+
 /// Lane sums in the portable order, (x0 + x1) + (x2 + x3).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(super) fn sum(v: __m256d) -> f64 {
+fn sum(v: __m256d) -> f64 {
     let [x0, x1, x2, x3] = lanes_of(v);
     (x0 + x1) + (x2 + x3)
 }
@@ -127,19 +154,58 @@ pub(super) fn sum(v: __m256d) -> f64 {
 /// Largest lane, in the portable order.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(super) fn largest(v: __m256d) -> f64 {
+fn largest(v: __m256d) -> f64 {
     let [x0, x1, x2, x3] = lanes_of(v);
     x0.max(x1).max(x2.max(x3))
 }
 
-/// Running sums of the single-row loop.
-struct SingleRowSums {
+/// Running sums of the single-row loop (AVX2 and AVX-512).
+pub(super) struct SingleRowSums {
     total: __m256d,
     total_cos: __m256d,
     total_sin: __m256d,
     max_force: __m256d,
     /// Loaded elements (the portable loop's per-lane f64 counts summed: the same integer).
-    loaded: u32,
+    pub(super) loaded: u32,
+}
+
+impl SingleRowSums {
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn new() -> SingleRowSums {
+        let zero = _mm256_setzero_pd();
+        SingleRowSums {
+            total: zero,
+            total_cos: zero,
+            total_sin: zero,
+            max_force: zero,
+            loaded: 0,
+        }
+    }
+
+    /// Adds a chunk's forces (+0 in unloaded lanes) at its phases.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn add(&mut self, force: __m256d, cos: __m256d, sin: __m256d) {
+        self.total = _mm256_add_pd(self.total, force);
+        self.total_cos = _mm256_add_pd(self.total_cos, _mm256_mul_pd(force, cos));
+        self.total_sin = _mm256_add_pd(self.total_sin, _mm256_mul_pd(force, sin));
+        self.max_force = _mm256_max_pd(force, self.max_force);
+    }
+
+    /// The lanes reduced in the portable order.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn totals(&self) -> LaneTotals {
+        LaneTotals {
+            total: sum(self.total),
+            total_cos: sum(self.total_cos),
+            total_sin: sum(self.total_sin),
+            max_force: largest(self.max_force),
+            loaded: self.loaded as usize,
+            ..LaneTotals::default()
+        }
+    }
 }
 
 /// [`super::rolling_bearing::single_row_lanes`]'s chunk on AVX2 (`weight` only for the last).
@@ -154,13 +220,7 @@ fn single_row_chunk(
 ) {
     let zero = _mm256_setzero_pd();
     let (cos, sin) = (load(cos), load(sin));
-    let overlap = _mm256_add_pd(
-        _mm256_add_pd(
-            _mm256_mul_pd(splat(input.along), cos),
-            _mm256_mul_pd(splat(input.across), sin),
-        ),
-        splat(input.offset),
-    );
+    let overlap = overlaps(input, cos, sin);
     let mut contact = _mm256_cmp_pd::<_CMP_GT_OQ>(overlap, zero);
     if let Some(weight) = weight {
         contact = _mm256_and_pd(contact, _mm256_cmp_pd::<_CMP_GT_OQ>(load(weight), zero));
@@ -177,10 +237,7 @@ fn single_row_chunk(
             _mm256_mul_pd(overlap, ninth_root(x)),
         ),
     );
-    sums.total = _mm256_add_pd(sums.total, force);
-    sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
-    sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
-    sums.max_force = _mm256_max_pd(force, sums.max_force);
+    sums.add(force, cos, sin);
     // Set bits of the 4-bit mask by table (`count_ones` is a bit-twiddling sequence without
     // the popcnt feature, which this function does not enable).
     const SET_BITS: [u32; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
@@ -191,14 +248,7 @@ fn single_row_chunk(
 #[target_feature(enable = "avx2,fma")]
 #[inline]
 pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
-    let zero = _mm256_setzero_pd();
-    let mut sums = SingleRowSums {
-        total: zero,
-        total_cos: zero,
-        total_sin: zero,
-        max_force: zero,
-        loaded: 0,
-    };
+    let mut sums = SingleRowSums::new();
     let (full, tail) = lanes.split();
     for chunk in full {
         single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input);
@@ -206,14 +256,7 @@ pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     if let Some((chunk, weight)) = tail {
         single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, Some(weight), input);
     }
-    LaneTotals {
-        total: sum(sums.total),
-        total_cos: sum(sums.total_cos),
-        total_sin: sum(sums.total_sin),
-        max_force: largest(sums.max_force),
-        loaded: sums.loaded as usize,
-        ..LaneTotals::default()
-    }
+    sums.totals()
 }
 
 /// Running sums of the FPCB loop.

@@ -25,9 +25,9 @@
 
 #![cfg(target_arch = "x86_64")]
 
-use super::avx2::{largest, load, splat, sum};
+use super::avx2::{guess, load, newton_step, overlaps, splat, SingleRowSums};
 use super::rolling_bearing::{LaneInput, LaneTotals, PhaseLanes, LANES};
-use super::stiffness::{NINTH_ROOT_GUESS, NINTH_ROOT_LANE_MIN, TWO_POW_52, TWO_POW_NINTHS};
+use super::stiffness::{NINTH_ROOT_LANE_MIN, TWO_POW_52, TWO_POW_NINTHS};
 use std::arch::x86_64::*;
 
 /// 2^(r/9) for r = 0 … 8 as the portable root forms it, A(a)·B(b) with r = 3a + b,
@@ -78,38 +78,8 @@ fn ninth_root(x: __m256d, table: &(__m512d, __m512d)) -> __m256d {
     ));
     let mantissa = _mm256_getmant_pd::<_MM_MANT_NORM_1_2, _MM_MANT_SIGN_SRC>(x);
     let t = _mm256_fmsub_pd(mantissa, splat(2.0), splat(3.0));
-    let [c0, c1, c2, c3, c4, c5, c6, c7, c8, c9] = NINTH_ROOT_GUESS;
-    let t2 = _mm256_mul_pd(t, t);
-    let t4 = _mm256_mul_pd(t2, t2);
-    let t8 = _mm256_mul_pd(t4, t4);
-    let pair =
-        |c_even: f64, c_odd: f64| _mm256_add_pd(splat(c_even), _mm256_mul_pd(splat(c_odd), t));
-    let low = _mm256_add_pd(pair(c0, c1), _mm256_mul_pd(t2, pair(c2, c3)));
-    let high = _mm256_add_pd(pair(c4, c5), _mm256_mul_pd(t2, pair(c6, c7)));
-    let guess = _mm256_add_pd(
-        _mm256_add_pd(low, _mm256_mul_pd(t4, high)),
-        _mm256_mul_pd(t8, pair(c8, c9)),
-    );
-    let y0 = _mm256_scalef_pd(_mm256_mul_pd(two_r_ninths, guess), q);
-    let y2 = _mm256_mul_pd(y0, y0);
-    let y4 = _mm256_mul_pd(y2, y2);
-    _mm256_mul_pd(
-        _mm256_add_pd(
-            _mm256_mul_pd(splat(8.0), y0),
-            _mm256_div_pd(x, _mm256_mul_pd(y4, y4)),
-        ),
-        splat(1.0 / 9.0),
-    )
-}
-
-/// Running sums of the single-row loop.
-struct SingleRowSums {
-    total: __m256d,
-    total_cos: __m256d,
-    total_sin: __m256d,
-    max_force: __m256d,
-    /// Loaded elements.
-    loaded: u32,
+    let y0 = _mm256_scalef_pd(_mm256_mul_pd(two_r_ninths, guess(t)), q);
+    newton_step(x, y0)
 }
 
 /// One chunk of [`single_row`] (`weight` only for the last).
@@ -125,13 +95,7 @@ fn single_row_chunk(
 ) {
     let zero = _mm256_setzero_pd();
     let (cos, sin) = (load(cos), load(sin));
-    let overlap = _mm256_add_pd(
-        _mm256_add_pd(
-            _mm256_mul_pd(splat(input.along), cos),
-            _mm256_mul_pd(splat(input.across), sin),
-        ),
-        splat(input.offset),
-    );
+    let overlap = overlaps(input, cos, sin);
     let mut contact = _mm256_cmp_pd_mask::<_CMP_GT_OQ>(overlap, zero);
     if let Some(weight) = weight {
         contact &= _mm256_cmp_pd_mask::<_CMP_GT_OQ>(load(weight), zero);
@@ -147,10 +111,7 @@ fn single_row_chunk(
         splat(input.stiffness),
         _mm256_mul_pd(overlap, ninth_root(x, table)),
     );
-    sums.total = _mm256_add_pd(sums.total, force);
-    sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(force, cos));
-    sums.total_sin = _mm256_add_pd(sums.total_sin, _mm256_mul_pd(force, sin));
-    sums.max_force = _mm256_max_pd(force, sums.max_force);
+    sums.add(force, cos, sin);
     sums.loaded += contact.count_ones();
 }
 
@@ -158,14 +119,7 @@ fn single_row_chunk(
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma,popcnt")]
 pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
     let table = two_pow_ninths_registers();
-    let zero = _mm256_setzero_pd();
-    let mut sums = SingleRowSums {
-        total: zero,
-        total_cos: zero,
-        total_sin: zero,
-        max_force: zero,
-        loaded: 0,
-    };
+    let mut sums = SingleRowSums::new();
     let (full, tail) = lanes.split();
     for chunk in full {
         single_row_chunk(&mut sums, &chunk.cos, &chunk.sin, None, input, &table);
@@ -180,14 +134,7 @@ pub(super) fn single_row(lanes: &PhaseLanes, input: &LaneInput) -> LaneTotals {
             &table,
         );
     }
-    LaneTotals {
-        total: sum(sums.total),
-        total_cos: sum(sums.total_cos),
-        total_sin: sum(sums.total_sin),
-        max_force: largest(sums.max_force),
-        loaded: sums.loaded as usize,
-        ..LaneTotals::default()
-    }
+    sums.totals()
 }
 
 #[cfg(test)]
