@@ -1,6 +1,8 @@
-//! AVX-512 version of the single-row element loop, on 256-bit registers (AVX-512VL: 512-bit
-//! registers would process two chunks at the cost of two on CPUs that split them, as the
-//! project machine's does, and measured no faster).
+//! AVX-512 version of the single-row element loop, on 256-bit registers (AVX-512VL). Four lanes
+//! as the other versions: on the project machine's CPU (AMD Zen 4, which executes a 512-bit
+//! operation as two 256-bit halves) the same loop on 512-bit registers with one half masked
+//! measured no faster than the AVX2 loop, so a 512-bit operation costs what two 256-bit ones
+//! do there, and the gain is in needing fewer operations, not wider ones.
 //!
 //! Bit-identical to the portable loop [`super::rolling_bearing::single_row_lanes`] (tested): each
 //! lane performs its IEEE-754 operations in the same order and the lanes are reduced in the
@@ -19,8 +21,9 @@
 //!   (2^q·(A·B))·P and 2^q·((A·B)·P) round to the same number;
 //! - unloaded lanes zeroed by a mask register instead of an and with an all-ones mask (+0 both).
 //!
-//! The overlaps, the polynomial, the Newton step and the sums use the same separate
-//! multiplications and additions as the portable code, no FMA. Every function requires
+//! The overlaps, the polynomial, the Newton step and the running sums are the AVX2 loop's own
+//! functions (`super::avx2`): the portable code's separate multiplications and additions, no
+//! FMA. Every function requires
 //! AVX-512F/VL/DQ besides AVX2, FMA and POPCNT (`#[target_feature]`), which the caller detected.
 
 #![cfg(target_arch = "x86_64")]
