@@ -897,18 +897,18 @@ impl DriveUnit {
         reports: &mut [DriveUnitReport],
         kernel: LoopKernel,
     ) -> [T; 3] {
+        if T::LANES == 1 {
+            // One unit: the force straight from the load, not read back from the report just
+            // written (that load waited for the stores to land: a failed store-to-load
+            // forwarding, ≈ 2 % of GearBearing's time).
+            let force = match reports.first_mut() {
+                Some(report) => self.bearing_of_unit(k, 0, &defl, turns, report, kernel),
+                None => [f64::NAN; 3],
+            };
+            return array3(|i| T::splat(force[i]));
+        }
         for (unit, report) in reports.iter_mut().enumerate().take(T::LANES) {
-            let d = RingDeflection {
-                dx: defl[0].lane(unit),
-                dy: defl[1].lane(unit),
-                dz: defl[2].lane(unit),
-            };
-            report.bearings[k] = if k == 3 && self.identical_pinion_rollers {
-                report.bearings[2]
-            } else {
-                self.bearings[k].evaluate_on(&d, &turns.rotation(unit, k), kernel)
-            };
-            report.deflections[k] = d;
+            self.bearing_of_unit(k, unit, &defl, turns, report, kernel);
         }
         array3(|i| {
             T::from_lanes(|unit| {
@@ -917,6 +917,33 @@ impl DriveUnit {
                     .map_or(f64::NAN, |r| r.bearings[k].force[i])
             })
         })
+    }
+
+    /// Bearing `k` of unit `unit` (lane `unit` of `defl` [m]) into `report`; returns its force
+    /// on the inner ring [N].
+    #[inline(always)]
+    fn bearing_of_unit<T: Real>(
+        &self,
+        k: usize,
+        unit: usize,
+        defl: &[T; 3],
+        turns: &CageTurns<T>,
+        report: &mut DriveUnitReport,
+        kernel: LoopKernel,
+    ) -> [f64; 3] {
+        let d = RingDeflection {
+            dx: defl[0].lane(unit),
+            dy: defl[1].lane(unit),
+            dz: defl[2].lane(unit),
+        };
+        let load = if k == 3 && self.identical_pinion_rollers {
+            report.bearings[2]
+        } else {
+            self.bearings[k].evaluate_on(&d, &turns.rotation(unit, k), kernel)
+        };
+        report.bearings[k] = load;
+        report.deflections[k] = d;
+        load.force
     }
 
     /// The purely torsional mesh (module doc, "Mesh models"): the full mesh's law evaluated with
