@@ -373,6 +373,11 @@ pub struct WheelsetState {
 pub struct WheelReport {
     /// P, normal force of the main patch [N] (≥ 0).
     pub normal_force: f64,
+    /// Lateral position of the main patch from the wheelset centre, right > 0 [m] (where a
+    /// flexible rail takes the load: its roll moment arm). Not beside `flange_force`: copied
+    /// from the patch's adjacent pair, the two were read back as one 16-byte load that waited
+    /// on the patch's two 8-byte stores (a failed store-to-load forwarding).
+    pub contact_lateral_offset: f64,
     /// Normal force of the second (flange) patch [N] (0 while its gap is open).
     pub second_normal_force: f64,
     /// Vertical component of the rail's force on the wheel, upward positive [N] (P·cos δ
@@ -386,9 +391,6 @@ pub struct WheelReport {
     pub compression: f64,
     /// Lateral force of the constant-conicity flange spring on the wheelset [N].
     pub flange_force: f64,
-    /// Lateral position of the main patch from the wheelset centre, right > 0 [m] (where a
-    /// flexible rail takes the load: its roll moment arm).
-    pub contact_lateral_offset: f64,
 }
 
 /// Generalized forces of the rails on one wheelset.
