@@ -16,7 +16,9 @@
 //!
 //! # One substep (the seed's Fig. 5, in [`System::accelerations`])
 //! kinematics → traction and resistance → suspension forces → wheel–rail geometry → mesh
-//! forces → bearing forces → wheel–rail forces → accelerations; the integrator is Zhai's.
+//! forces → bearing forces → wheel–rail forces → accelerations; the integrator is Zhai's. (The
+//! code evaluates the wheel–rail forces before the drive unit, so that their latency-bound
+//! chain overlaps with its work, and adds them in this order.)
 //!
 //! # Speed
 //! `vehicle.speed_mode = prescribed`: v is held at `vehicle.speed_start` (the reference frame
@@ -249,8 +251,34 @@ impl System {
             elastic += p.traction_rod.energy([frame.translation[0], 0.0, 0.0]);
         }
 
-        // Drive unit: mesh and bearing forces (with the coupling, motor and C-bracket).
         let (theta_w, omega_w) = (x[W_ROT], v[W_ROT]);
+        // Wheel–rail geometry and forces, before the drive unit: their chain of divisions and
+        // square roots (normal force, creep coefficients, saturation) then overlaps with the
+        // drive unit's work instead of ending the substep. Applied below, in the former order.
+        let kin = WheelsetKinematics {
+            forward_speed: speed,
+            longitudinal_velocity: v[W_X],
+            lateral_displacement: x[W_Y],
+            lateral_velocity: v[W_Y],
+            yaw: x[W_YAW],
+            yaw_rate: v[W_YAW],
+            roll_rate: v[W_ROLL],
+            spin_rate: -omega_w,
+            rail_lateral_displacement: [self.irregularity[2], self.irregularity[3]],
+            rail_lateral_velocity: [
+                speed * self.irregularity_slope[2],
+                speed * self.irregularity_slope[3],
+            ],
+        };
+        let state = WheelsetState {
+            kinematics: kin,
+            vertical_displacement: x[W_Z],
+            roll: x[W_ROLL],
+            rail_vertical: [self.irregularity[0], self.irregularity[1]],
+        };
+        let contact = wheelset_forces(&self.contact, &state, self.friction, !self.static_mode);
+
+        // Drive unit: mesh and bearing forces (with the coupling, motor and C-bracket).
         let unit_q = &x[UNIT..UNIT + drive_unit::DOF];
         let unit_v = &v[UNIT..UNIT + drive_unit::DOF];
         let s = &mut self.scratch;
@@ -284,29 +312,6 @@ impl System {
         axle_wrench.moment[2] += uf.axle.moment[2];
         let mut axle_spin_torque = uf.axle.moment[1];
 
-        // Wheel–rail geometry and forces.
-        let kin = WheelsetKinematics {
-            forward_speed: speed,
-            longitudinal_velocity: v[W_X],
-            lateral_displacement: x[W_Y],
-            lateral_velocity: v[W_Y],
-            yaw: x[W_YAW],
-            yaw_rate: v[W_YAW],
-            roll_rate: v[W_ROLL],
-            spin_rate: -omega_w,
-            rail_lateral_displacement: [self.irregularity[2], self.irregularity[3]],
-            rail_lateral_velocity: [
-                speed * self.irregularity_slope[2],
-                speed * self.irregularity_slope[3],
-            ],
-        };
-        let state = WheelsetState {
-            kinematics: kin,
-            vertical_displacement: x[W_Z],
-            roll: x[W_ROLL],
-            rail_vertical: [self.irregularity[0], self.irregularity[1]],
-        };
-        let contact = wheelset_forces(&self.contact, &state, self.friction, !self.static_mode);
         if self.track_energy {
             // U = ∫P dδ = (2/5)·δ^(5/2)/G^(3/2) for Zhai's P = (δ/G)^(3/2); flange ½k_f·overlap².
             let g = self.contact.contact_constant();
