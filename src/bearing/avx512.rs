@@ -12,8 +12,10 @@
 //! - the exponent e = ⌊log₂ x⌋ by `getexp` and the mantissa m in [1, 2) by `getmant`, both exact
 //!   for the normal x ≥ 1e-300 the loop passes; t = 2m − 3 by one fused multiply-subtract,
 //!   exact because 2m − 3 is representable (the portable code builds 2m from the bits);
-//! - q = round((e − 4)/9) by `roundscale` (round to nearest) instead of adding 1.5·2^52: the same
-//!   integer; r − 4 = (e − 4) − 9q is exact either way (small integers);
+//! - q = round((e − 4)/9) by `roundscale` (round to nearest) of one fused multiply-add
+//!   e·(1/9) − 4/9 instead of adding 1.5·2^52 to (e − 4)·(1/9): the same integer, since (e − 4)/9
+//!   lies within 4/9 of it (at least 1/18 from a rounding boundary) and either way it is computed
+//!   within 3e-14; r = e − 9q by one exact fused multiply-add on 2^52 + e (small integers);
 //! - 2^(r/9) by one permute from the table [`two_pow_ninths`], whose entries are the portable
 //!   code's products A(a)·B(b) (r = 3a + b) computed in f64: the numbers its selects form;
 //! - the scaling by 2^q with `scalef` after the product A·B·P instead of before it: multiplying
@@ -66,14 +68,17 @@ fn two_pow_ninths_registers() -> (__m512d, __m512d) {
 #[inline]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma,popcnt")]
 fn ninth_root(x: __m256d, table: &(__m512d, __m512d)) -> __m256d {
-    let exponent_less_4 = _mm256_sub_pd(_mm256_getexp_pd(x), splat(4.0));
+    let exponent = _mm256_getexp_pd(x);
     let q = _mm256_roundscale_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(
-        _mm256_mul_pd(exponent_less_4, splat(1.0 / 9.0)),
+        _mm256_fmadd_pd(exponent, splat(1.0 / 9.0), splat(-4.0 / 9.0)),
     );
-    let r_less_4 = _mm256_sub_pd(exponent_less_4, _mm256_mul_pd(splat(9.0), q));
-    // r = (r − 4) + 4 as an integer in the low mantissa bits of 2^52 + r; the permute reads the
-    // low four bits of each index (the upper four lanes' indices are never used).
-    let index = _mm256_castpd_si256(_mm256_add_pd(r_less_4, splat(TWO_POW_52 + 4.0)));
+    // r = e − 9q as an integer in the low mantissa bits of 2^52 + r (both steps exact); the
+    // permute reads the low four bits of each index (the upper four lanes' are never used).
+    let index = _mm256_castpd_si256(_mm256_fnmadd_pd(
+        splat(9.0),
+        q,
+        _mm256_add_pd(exponent, splat(TWO_POW_52)),
+    ));
     let two_r_ninths = _mm512_castpd512_pd256(_mm512_permutex2var_pd(
         table.0,
         _mm512_castsi256_si512(index),
