@@ -414,12 +414,37 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
     with_creep: bool,
 ) -> WheelsetContactForces {
     let mut out = WheelsetContactForces::default();
-    for (side, wheel) in [Side::Left, Side::Right]
-        .into_iter()
-        .zip(out.wheels.iter_mut())
+    // Both wheels' patches, then both wheels' creep forces, then the loads: each wheel's chain
+    // of divisions and square roots is independent of the other's, and side by side in the
+    // program the two overlap (one wheel after the other, the second waited for the first).
+    let patches = [
+        contact_model.wheel_patches(Side::Left, state),
+        contact_model.wheel_patches(Side::Right, state),
+    ];
+    let mut creeps = [[(CreepForces::default(), (0.0, 1.0)); PATCHES_PER_WHEEL]; 2];
+    for (side_patches, side_creeps) in patches.iter().zip(creeps.iter_mut()) {
+        for (patch, (creep, angle)) in side_patches.iter().zip(side_creeps.iter_mut()) {
+            let c = &patch.geometry;
+            let normal = patch.normal_force;
+            if normal <= 0.0 && c.flange_force == 0.0 {
+                continue;
+            }
+            // sin δ, cos δ once per loaded patch, for the creepages and the load resolution.
+            *angle = contact_model.contact_angle_sin_cos(c);
+            if with_creep && normal > 0.0 {
+                let creepages = contact_model.creepages(c, *angle, &state.kinematics);
+                *creep = shen_hedrick_elkins(
+                    &linear_creep_forces(&patch.creep, &creepages),
+                    normal,
+                    friction,
+                );
+            }
+        }
+    }
+    for ((side_patches, side_creeps), wheel) in
+        patches.iter().zip(&creeps).zip(out.wheels.iter_mut())
     {
-        let patches = contact_model.wheel_patches(side, state);
-        for (k, patch) in patches.iter().enumerate() {
+        for (k, (patch, (creep, angle))) in side_patches.iter().zip(side_creeps).enumerate() {
             let c = &patch.geometry;
             let normal = patch.normal_force;
             if k == 0 {
@@ -434,19 +459,7 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
                 continue;
             }
             let r = c.rolling_radius;
-            // sin δ, cos δ once per loaded patch, for the creepages and the load resolution.
-            let angle = contact_model.contact_angle_sin_cos(c);
-            let creep = if with_creep && normal > 0.0 {
-                let creepages = contact_model.creepages(c, angle, &state.kinematics);
-                shen_hedrick_elkins(
-                    &linear_creep_forces(&patch.creep, &creepages),
-                    normal,
-                    friction,
-                )
-            } else {
-                CreepForces::default()
-            };
-            let load = c.load_on_wheel_at(normal, &creep, angle);
+            let load = c.load_on_wheel_at(normal, creep, *angle);
             let force = [load.force[0], load.force[1] + c.flange_force, load.force[2]];
             // The contact point sits r below the centre at the wheel's lateral offset.
             let at = [0.0, c.lateral_offset, r];
