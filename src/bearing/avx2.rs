@@ -315,14 +315,17 @@ fn four_point_chunk(
     let x_positive = _mm256_and_pd(contact_positive, overlap_positive);
     let x_negative = _mm256_and_pd(contact_negative, overlap_negative);
     let stiffness = splat(input.stiffness);
-    let force_positive = _mm256_mul_pd(
-        stiffness,
-        _mm256_mul_pd(x_positive, _mm256_sqrt_pd(x_positive)),
-    );
-    let force_negative = _mm256_mul_pd(
-        stiffness,
-        _mm256_mul_pd(x_negative, _mm256_sqrt_pd(x_negative)),
-    );
+    // K·(x·√x) of x = +0 is +0: a direction without contact in the chunk (usually one of the
+    // two: the axial load presses the balls to one side) skips its square roots.
+    let power_law = |x: __m256d, contact: __m256d| {
+        if _mm256_movemask_pd(contact) == 0 {
+            zero
+        } else {
+            _mm256_mul_pd(stiffness, _mm256_mul_pd(x, _mm256_sqrt_pd(x)))
+        }
+    };
+    let force_positive = power_law(x_positive, contact_positive);
+    let force_negative = power_law(x_negative, contact_negative);
     let both = _mm256_add_pd(force_positive, force_negative);
     let difference = _mm256_sub_pd(force_positive, force_negative);
     sums.total_cos = _mm256_add_pd(sums.total_cos, _mm256_mul_pd(both, cos));
