@@ -161,6 +161,12 @@ pub trait ContactModel {
     /// forces and creep coefficients. Allocation-free.
     fn wheel_patches(&self, side: Side, state: &WheelsetState)
         -> [ContactPatch; PATCHES_PER_WHEEL];
+    /// How many of the [`Self::wheel_patches`] can carry load, main first: all of them unless
+    /// the model always leaves the others open ([`ContactPatch::open`]), which are then not read.
+    #[inline]
+    fn patches_in_use(&self) -> usize {
+        PATCHES_PER_WHEEL
+    }
     /// (sin δ, cos δ) of a patch's contact angle δ (a model whose δ is mostly one constant
     /// returns its precomputed pair: the same numbers).
     #[inline]
@@ -279,6 +285,14 @@ impl ConstantConicityContact {
 impl ContactModel for ConstantConicityContact {
     fn nominal_rolling_radius(&self) -> f64 {
         self.geometry.nominal_rolling_radius
+    }
+
+    /// One: the second patch of every wheel is always open (the flange is a spring on the main
+    /// patch). Not reading it also keeps its copy out of the hot path (its zero stores and the
+    /// wider loads of the copy missed the store-to-load forwarding).
+    #[inline]
+    fn patches_in_use(&self) -> usize {
+        1
     }
 
     /// The precomputed (sin δ₀, cos δ₀) when the patch's angle is δ₀ to the bit (always, with
@@ -422,8 +436,10 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
         contact_model.wheel_patches(Side::Right, state),
     ];
     let mut creeps = [[(CreepForces::default(), (0.0, 1.0)); PATCHES_PER_WHEEL]; 2];
+    let in_use = contact_model.patches_in_use();
     for (side_patches, side_creeps) in patches.iter().zip(creeps.iter_mut()) {
-        for (patch, (creep, angle)) in side_patches.iter().zip(side_creeps.iter_mut()) {
+        for (patch, (creep, angle)) in side_patches.iter().zip(side_creeps.iter_mut()).take(in_use)
+        {
             let c = &patch.geometry;
             let normal = patch.normal_force;
             if normal <= 0.0 && c.flange_force == 0.0 {
@@ -444,7 +460,12 @@ pub fn wheelset_forces<C: ContactModel + ?Sized>(
     for ((side_patches, side_creeps), wheel) in
         patches.iter().zip(&creeps).zip(out.wheels.iter_mut())
     {
-        for (k, (patch, (creep, angle))) in side_patches.iter().zip(side_creeps).enumerate() {
+        for (k, (patch, (creep, angle))) in side_patches
+            .iter()
+            .zip(side_creeps)
+            .enumerate()
+            .take(in_use)
+        {
             let c = &patch.geometry;
             let normal = patch.normal_force;
             if k == 0 {
@@ -836,6 +857,14 @@ impl ContactModel for WheelRailContact {
     }
 
     #[inline]
+    fn patches_in_use(&self) -> usize {
+        match self {
+            WheelRailContact::Profile(p) => p.patches_in_use(),
+            WheelRailContact::ConstantConicity(c) => c.patches_in_use(),
+        }
+    }
+
+    #[inline]
     fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
         match self {
             WheelRailContact::Profile(p) => p.contact_angle_sin_cos(contact),
@@ -916,6 +945,96 @@ mod tests {
                 crate::fmi::state_bytes::from_payload(&bytes).unwrap();
             assert_eq!(back, model);
         }
+    }
+
+    /// The wrapped model with every patch read (the trait's default `patches_in_use`).
+    struct EveryPatch<'a>(&'a ConstantConicityContact);
+
+    impl ContactModel for EveryPatch<'_> {
+        fn nominal_rolling_radius(&self) -> f64 {
+            self.0.nominal_rolling_radius()
+        }
+        fn wheel_patches(
+            &self,
+            side: Side,
+            state: &WheelsetState,
+        ) -> [ContactPatch; PATCHES_PER_WHEEL] {
+            self.0.wheel_patches(side, state)
+        }
+        fn contact_angle_sin_cos(&self, contact: &WheelContact) -> (f64, f64) {
+            self.0.contact_angle_sin_cos(contact)
+        }
+        fn creepages(
+            &self,
+            contact: &WheelContact,
+            angle: (f64, f64),
+            kinematics: &WheelsetKinematics,
+        ) -> Creepages {
+            self.0.creepages(contact, angle, kinematics)
+        }
+    }
+
+    /// Oracle: `wheelset_forces` reading every patch, through a wrapper that keeps the trait's
+    /// default `patches_in_use` (all of them). The constant-conicity contact's second patches
+    /// are always open (each equals `ContactPatch::open`), so reading only its main ones
+    /// (`patches_in_use` = 1) must give the same forces and wheel reports bit for bit (compared
+    /// as their `Debug` text, which tells ±0 apart): 4000 random states at 300 km/h with lateral
+    /// positions into flange contact, roll, vertical and rail offsets and slip velocities, with
+    /// and without creep forces.
+    #[test]
+    fn constant_conicity_reads_only_its_main_patches() {
+        let model = contact();
+        let mut uniform = crate::test_rng::uniform(0x0DDB_A11C_0FFE_E123);
+        let (mut loaded, mut flanging) = (0, 0);
+        for n in 0..4000 {
+            let speed = 83.333;
+            let state = WheelsetState {
+                kinematics: WheelsetKinematics {
+                    forward_speed: speed,
+                    longitudinal_velocity: 0.05 * (2.0 * uniform() - 1.0),
+                    lateral_displacement: 0.012 * (2.0 * uniform() - 1.0),
+                    lateral_velocity: 0.1 * (2.0 * uniform() - 1.0),
+                    yaw: 2e-3 * (2.0 * uniform() - 1.0),
+                    yaw_rate: 0.05 * (2.0 * uniform() - 1.0),
+                    roll_rate: 0.05 * (2.0 * uniform() - 1.0),
+                    spin_rate: -speed / 0.43 * (1.0 + 2e-3 * (2.0 * uniform() - 1.0)),
+                    rail_lateral_displacement: [1e-3 * uniform(), -1e-3 * uniform()],
+                    rail_lateral_velocity: [0.01 * uniform(), -0.01 * uniform()],
+                },
+                vertical_displacement: 2e-4 * uniform() - 2e-5,
+                roll: 2e-3 * (2.0 * uniform() - 1.0),
+                rail_vertical: [2e-5 * uniform(), -2e-5 * uniform()],
+            };
+            for side in [Side::Left, Side::Right] {
+                let patches = model.wheel_patches(side, &state);
+                for patch in &patches[model.patches_in_use()..] {
+                    assert_eq!(
+                        format!("{patch:?}"),
+                        format!("{:?}", ContactPatch::open(side))
+                    );
+                }
+            }
+            let with_creep = n % 4 != 0;
+            let main_only = wheelset_forces(&model, &state, 0.3, with_creep);
+            let every = wheelset_forces(&EveryPatch(&model), &state, 0.3, with_creep);
+            assert_eq!(format!("{main_only:?}"), format!("{every:?}"), "{state:?}");
+            loaded += main_only
+                .wheels
+                .iter()
+                .filter(|w| w.normal_force > 0.0)
+                .count();
+            flanging += main_only
+                .wheels
+                .iter()
+                .filter(|w| w.flange_force != 0.0)
+                .count();
+        }
+        // Controls: most wheels carry load and a fair share are in flange contact.
+        assert!(
+            loaded > 4000 && flanging > 400,
+            "{loaded} loaded, {flanging} flanging"
+        );
+        println!("{loaded} loaded wheels, {flanging} in flange contact, bit-identical");
     }
 
     /// Oracle: the eager interpolation, [`ProfileContact::points`] (`PointData::lerp` of the
