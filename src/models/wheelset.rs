@@ -30,7 +30,8 @@ use crate::wheel_rail::geometry::{
     ConstantConicityGeometry, Side, WheelContact, WheelsetKinematics,
 };
 use crate::wheel_rail::normal::{
-    zhai_contact_constant, zhai_normal_force, HertzGeometry, HertzTable, TreadType,
+    compression_ratio, zhai_contact_constant, zhai_normal_force, HertzGeometry, HertzTable,
+    TreadType,
 };
 use crate::wheel_rail::profile::contact::{
     ContactGeometrySolver, ContactPoint, TrackWheelsetDimensions,
@@ -331,7 +332,7 @@ impl ContactModel for ConstantConicityContact {
             - rail_vertical;
         let normal_force = zhai_normal_force(compression, self.contact_constant);
         let creep = if normal_force > 0.0 {
-            let cube_root = (compression / self.contact_constant).sqrt();
+            let cube_root = compression_ratio(compression, self.contact_constant).sqrt();
             let (a, b) = self.hertz.semi_axes_at_cube_root(cube_root);
             self.creep.creep_coefficients(a, b)
         } else {

@@ -375,11 +375,14 @@ pub fn linear_creep_forces(coefficients: &CreepCoefficients, creepages: &Creepag
 }
 
 /// Shen–Hedrick–Elkins saturation ratio F′/F as a function of β = F/(μN):
-/// 1 − β/3 + β²/27 for β ≤ 3, else 1/β. Continuous at β = 3 (both 1/3), equal to 1 at β = 0.
+/// 1 − β/3 + β²/27 for β ≤ 3, else 1/β. Continuous at β = 3 (both 1/3, to an ulp), equal to 1
+/// at β = 0. The thirds and 27ths are products with the rounded 1/3 and 1/27 (within an ulp of
+/// the quotients): a division on the substep's longest dependency chain costs 13 cycles, a
+/// product 3.
 #[inline]
 pub fn shen_hedrick_elkins_ratio(beta: f64) -> f64 {
     if beta <= 3.0 {
-        1.0 - beta / 3.0 + beta * beta / 27.0
+        1.0 - beta * (1.0 / 3.0) + beta * beta * (1.0 / 27.0)
     } else {
         1.0 / beta
     }
@@ -410,7 +413,10 @@ pub fn shen_hedrick_elkins(
     } else {
         x.hypot(y)
     };
-    let ratio = shen_hedrick_elkins_ratio(resultant / limit);
+    // β = F/(μN) as F·(1/(μN)): the reciprocal is ready long before F (which waits on the
+    // creep coefficients' square roots), so the chain gets a product instead of a division.
+    let inverse_limit = 1.0 / limit;
+    let ratio = shen_hedrick_elkins_ratio(resultant * inverse_limit);
     CreepForces {
         longitudinal: ratio * linear.longitudinal,
         lateral: ratio * linear.lateral,
@@ -629,6 +635,24 @@ mod tests {
             assert!(value >= previous - 1e-15);
             previous = value;
         }
+    }
+
+    /// Oracle: the ratio with quotients, 1 − β/3 + β²/27. The products with the rounded 1/3 and
+    /// 1/27 differ from it by at most 7e-16 (absolute; the ratio lies in [1/3, 1]): ≤ 1.7e-16
+    /// in the β/3 term (3·|1/3 − fl(1/3)| and a rounding), ≤ 0.7e-16 in the β²/27 term, and
+    /// the two later roundings of each form, ≤ 4.4e-16. 100 000 values of β in [0, 3].
+    #[test]
+    fn she_ratio_with_reciprocals_matches_the_quotients() {
+        let mut uniform = crate::test_rng::uniform(0xBB67_AE85_84CA_A73B);
+        let mut worst: f64 = 0.0;
+        for n in 0..100_000 {
+            let beta = if n == 0 { 3.0 } else { 3.0 * uniform() };
+            let quotients = 1.0 - beta / 3.0 + beta * beta / 27.0;
+            let difference = (shen_hedrick_elkins_ratio(beta) - quotients).abs();
+            worst = worst.max(difference);
+            assert!(difference <= 7e-16, "β = {beta}: {difference:e}");
+        }
+        println!("SHE ratio against the quotients: worst difference {worst:e}");
     }
 
     /// Oracle: limits by definition — N = 0 or zero creepage give zero force and no NaN.

@@ -40,15 +40,25 @@ pub fn zhai_contact_constant(tread: TreadType, wheel_radius: f64) -> Result<f64,
 /// Zhai's normal contact force P = (δ_N/G)^(3/2) [N] for compression δ_N [m] (positive =
 /// wheel pressed into rail) and contact constant G [m/N^(2/3)]; 0 when δ_N ≤ 0 (never tensile).
 ///
-/// Hot path: no allocation, one branch. A non-positive or non-finite G gives 0.
+/// Hot path: no allocation, one branch. A non-positive or non-finite G gives 0. δ_N/G is
+/// δ_N·(1/G) ([`compression_ratio`]).
 #[inline]
 pub fn zhai_normal_force(normal_compression: f64, contact_constant: f64) -> f64 {
     if normal_compression > 0.0 && contact_constant > 0.0 {
-        let ratio = normal_compression / contact_constant;
+        let ratio = compression_ratio(normal_compression, contact_constant);
         ratio * ratio.sqrt()
     } else {
         0.0
     }
+}
+
+/// δ_N/G [N^(2/3)] as δ_N·(1/G), within an ulp of the quotient: 1/G does not wait for the
+/// compression, so the wheel–rail chain (compression → P → creep saturation) gets a product
+/// instead of a division. [`zhai_normal_force`] and the Hertz ellipse's P^(1/3) = √(δ_N/G) of
+/// the constant-conicity contact use it alike, so P and P^(1/3) stay consistent.
+#[inline]
+pub fn compression_ratio(normal_compression: f64, contact_constant: f64) -> f64 {
+    normal_compression * (1.0 / contact_constant)
 }
 
 /// Tangent contact stiffness dP/dδ_N = (3/2)·P^(1/3)/G [N/m] of Zhai's law at load P [N].
@@ -596,6 +606,24 @@ mod tests {
         );
         let ratio = g_hertz / conical;
         assert!(ratio > 0.3 && ratio < 3.0, "ratio {ratio}");
+    }
+
+    /// Oracle: the quotient δ_N/G. The product with the rounded 1/G is within an ulp of it
+    /// (two roundings, relative error ≤ 2·2^-53 = 2.2e-16) over compressions 1e-9 … 1e-3 m and
+    /// contact constants 1e-8 … 1e-7 m/N^(2/3) (Zhai's G spans 3e-8 … 5e-8).
+    #[test]
+    fn compression_ratio_is_the_quotient_to_an_ulp() {
+        let mut uniform = crate::test_rng::uniform(0x6A09_E667_F3BC_C909);
+        let mut worst: f64 = 0.0;
+        for _ in 0..100_000 {
+            let compression = 10f64.powf(-9.0 + 6.0 * uniform());
+            let g = 10f64.powf(-8.0 + uniform());
+            let quotient = compression / g;
+            let error = (compression_ratio(compression, g) / quotient - 1.0).abs();
+            worst = worst.max(error);
+            assert!(error <= 2.3e-16, "{compression:e}/{g:e}: {error:e}");
+        }
+        println!("δ·(1/G) against δ/G: worst relative difference {worst:e}");
     }
 
     /// Oracle: P(δ) is the inverse of δ(P) (definition), and no tension for δ ≤ 0.
