@@ -248,7 +248,13 @@ impl Instance {
         vr: u32,
         wanted: &[VarType],
     ) -> FmiResult<&'static Variable> {
-        match self.description.variable(vr) {
+        // The store's index by value reference (one array lookup) before the description's
+        // binary search: getters run this for every output of every fmi2DoStep.
+        let found = match self.layer.vars.variable(vr) {
+            Ok(v) => Some(v),
+            Err(_) => self.description.variable(vr),
+        };
+        match found {
             None => {
                 let id = self.description.model_identifier;
                 Err(self.fail(

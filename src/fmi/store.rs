@@ -166,8 +166,27 @@ impl VariableStore {
         Ok(())
     }
 
+    /// The stored Real of `vr`, if `vr` names a Real variable (the hot path of
+    /// [`Self::real`] and [`Self::set_real`]: every output, every fmi2DoStep and fmi2GetReal).
+    #[inline]
+    fn real_slot(&mut self, vr: u32) -> Option<&mut f64> {
+        let i = *self.index.get(vr as usize)?;
+        match self.values.get_mut(i as usize)? {
+            Value::Real(x) => Some(x),
+            _ => None,
+        }
+    }
+
     /// Real value of `vr`.
+    #[inline]
     pub fn real(&self, vr: u32) -> Result<f64, StoreError> {
+        let fast = self
+            .index
+            .get(vr as usize)
+            .and_then(|&i| self.values.get(i as usize));
+        if let Some(Value::Real(x)) = fast {
+            return Ok(*x);
+        }
         match self.value(vr)? {
             Value::Real(x) => Ok(*x),
             _ => Err(self.wrong_type(vr, "Real")),
@@ -199,7 +218,13 @@ impl VariableStore {
     }
 
     /// Sets the Real `vr` (model side: outputs, calculated parameters).
+    #[inline]
     pub fn set_real(&mut self, vr: u32, x: f64) -> Result<(), StoreError> {
+        if let Some(slot) = self.real_slot(vr) {
+            *slot = x;
+            return Ok(());
+        }
+        // Not a Real (or no such variable): the general path says which.
         self.put(vr, Value::Real(x))
     }
 
