@@ -640,13 +640,15 @@ mod tests {
     /// Oracle: the ratio with quotients, 1 − β/3 + β²/27. The products with the rounded 1/3 and
     /// 1/27 differ from it by at most 7e-16 (absolute; the ratio lies in [1/3, 1]): ≤ 1.7e-16
     /// in the β/3 term (3·|1/3 − fl(1/3)| and a rounding), ≤ 0.7e-16 in the β²/27 term, and
-    /// the two later roundings of each form, ≤ 4.4e-16. 100 000 values of β in [0, 3].
+    /// the two later roundings of each form, ≤ 4.4e-16. 100 001 values of β on [0, 3] (a grid
+    /// with an irrational step, both ends included; this file is also compiled into fmu-tools,
+    /// which has no test generator).
     #[test]
     fn she_ratio_with_reciprocals_matches_the_quotients() {
-        let mut uniform = crate::test_rng::uniform(0xBB67_AE85_84CA_A73B);
         let mut worst: f64 = 0.0;
-        for n in 0..100_000 {
-            let beta = if n == 0 { 3.0 } else { 3.0 * uniform() };
+        for n in 0..=100_000 {
+            let beta = (3.0 * (n as f64 * std::f64::consts::SQRT_2).fract()).max(0.0);
+            let beta = if n == 100_000 { 3.0 } else { beta };
             let quotients = 1.0 - beta / 3.0 + beta * beta / 27.0;
             let difference = (shen_hedrick_elkins_ratio(beta) - quotients).abs();
             worst = worst.max(difference);

@@ -610,14 +610,19 @@ mod tests {
 
     /// Oracle: the quotient δ_N/G. The product with the rounded 1/G is within an ulp of it
     /// (two roundings, relative error ≤ 2·2^-53 = 2.2e-16) over compressions 1e-9 … 1e-3 m and
-    /// contact constants 1e-8 … 1e-7 m/N^(2/3) (Zhai's G spans 3e-8 … 5e-8).
+    /// contact constants 1e-8 … 1e-7 m/N^(2/3) (Zhai's G spans 3e-8 … 5e-8), 100 000 pairs on
+    /// grids with irrational steps (this file is also compiled into fmu-tools, which has no
+    /// test generator).
     #[test]
     fn compression_ratio_is_the_quotient_to_an_ulp() {
-        let mut uniform = crate::test_rng::uniform(0x6A09_E667_F3BC_C909);
         let mut worst: f64 = 0.0;
-        for _ in 0..100_000 {
-            let compression = 10f64.powf(-9.0 + 6.0 * uniform());
-            let g = 10f64.powf(-8.0 + uniform());
+        for n in 0..100_000 {
+            let (u, w) = (
+                (n as f64 * std::f64::consts::SQRT_2).fract(),
+                (n as f64 * std::f64::consts::E).fract(),
+            );
+            let compression = 10f64.powf(-9.0 + 6.0 * u);
+            let g = 10f64.powf(-8.0 + w);
             let quotient = compression / g;
             let error = (compression_ratio(compression, g) / quotient - 1.0).abs();
             worst = worst.max(error);
