@@ -450,30 +450,7 @@ impl DriveUnit {
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
     ) {
-        // One feature test for the whole unit; the bearings' element loops take its answer.
-        let kernel = LoopKernel::detect();
-        #[cfg(target_arch = "x86_64")]
-        {
-            if kernel.is_avx2() {
-                // SAFETY: `is_avx2` means the CPU reported AVX2 and FMA; the body is safe code.
-                unsafe {
-                    self.evaluate_avx2(
-                        q,
-                        qd,
-                        axle,
-                        axle_rotation,
-                        axle_rotation_rate,
-                        frame,
-                        motor_torque,
-                        out,
-                        report,
-                        kernel,
-                    )
-                };
-                return;
-            }
-        }
-        self.evaluate_portable(
+        let input = DriveUnitInput {
             q,
             qd,
             axle,
@@ -481,31 +458,29 @@ impl DriveUnit {
             axle_rotation_rate,
             frame,
             motor_torque,
-            out,
-            report,
-            kernel,
-        );
+        };
+        self.evaluate_input(&input, out, report);
     }
 
     /// [`DriveUnit::evaluate`] with its arguments in one [`DriveUnitInput`].
     #[inline]
     pub(crate) fn evaluate_input(
         &self,
-        i: &DriveUnitInput,
+        input: &DriveUnitInput,
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
     ) {
-        self.evaluate(
-            i.q,
-            i.qd,
-            i.axle,
-            i.axle_rotation,
-            i.axle_rotation_rate,
-            i.frame,
-            i.motor_torque,
-            out,
-            report,
-        );
+        // One feature test for the whole unit; the bearings' element loops take its answer.
+        let kernel = LoopKernel::detect();
+        #[cfg(target_arch = "x86_64")]
+        {
+            if kernel.is_avx2() {
+                // SAFETY: `is_avx2` means the CPU reported AVX2 and FMA; the body is safe code.
+                unsafe { self.evaluate_avx2(input, out, report, kernel) };
+                return;
+            }
+        }
+        self.evaluate_portable(input, out, report, kernel);
     }
 
     /// True when `other` is built like this unit (same parameters, mesh, bearings and mesh
@@ -611,47 +586,22 @@ impl DriveUnit {
     /// [`Self::evaluate_portable`] compiled with AVX2 and FMA enabled.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    #[allow(clippy::too_many_arguments)]
     fn evaluate_avx2(
         &self,
-        q: &[f64],
-        qd: &[f64],
-        axle: &BodyMotion,
-        axle_rotation: f64,
-        axle_rotation_rate: f64,
-        frame: &BodyMotion,
-        motor_torque: f64,
+        input: &DriveUnitInput,
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
         kernel: LoopKernel,
     ) {
-        self.evaluate_portable(
-            q,
-            qd,
-            axle,
-            axle_rotation,
-            axle_rotation_rate,
-            frame,
-            motor_torque,
-            out,
-            report,
-            kernel,
-        );
+        self.evaluate_portable(input, out, report, kernel);
     }
 
     /// The evaluation for the baseline CPU (and, inlined, the body of the AVX2 build), with the
     /// bearings' element loops on `kernel`: [`Self::evaluate_lanes`] for this one unit.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn evaluate_portable(
         &self,
-        q: &[f64],
-        qd: &[f64],
-        axle: &BodyMotion,
-        axle_rotation: f64,
-        axle_rotation_rate: f64,
-        frame: &BodyMotion,
-        motor_torque: f64,
+        input: &DriveUnitInput,
         out: &mut DriveUnitForces,
         report: &mut DriveUnitReport,
         kernel: LoopKernel,
@@ -662,13 +612,13 @@ impl DriveUnit {
         };
         self.evaluate_lanes(
             &placement,
-            &unit_coordinates(q),
-            &unit_coordinates(qd),
-            axle,
-            axle_rotation,
-            axle_rotation_rate,
-            frame,
-            motor_torque,
+            &unit_coordinates(input.q),
+            &unit_coordinates(input.qd),
+            input.axle,
+            input.axle_rotation,
+            input.axle_rotation_rate,
+            input.frame,
+            input.motor_torque,
             out,
             std::slice::from_mut(report),
             kernel,
@@ -1026,18 +976,7 @@ mod tests {
                 let mut base = fast;
                 let i = s.input();
                 unit.evaluate_input(&i, &mut fast.0, &mut fast.1);
-                unit.evaluate_portable(
-                    i.q,
-                    i.qd,
-                    i.axle,
-                    i.axle_rotation,
-                    i.axle_rotation_rate,
-                    i.frame,
-                    i.motor_torque,
-                    &mut base.0,
-                    &mut base.1,
-                    LoopKernel::portable(),
-                );
+                unit.evaluate_portable(&i, &mut base.0, &mut base.1, LoopKernel::portable());
                 // Debug prints every f64 with its shortest round-trip form: equal text, equal bits.
                 assert_eq!(format!("{fast:?}"), format!("{base:?}"));
                 loaded += loaded_bearings([&base.1]);
